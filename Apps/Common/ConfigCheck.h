@@ -1,0 +1,40 @@
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "Framework/ConfigPaths.h"
+
+namespace cuefusion::app {
+
+/// The outcome of validating one scenario's configuration.
+struct ScenarioCheck {
+  std::string scenario;
+  bool ok = false;
+  std::string error;               ///< first problem found (file:line: key: what)
+  std::vector<std::string> order;  ///< scheduled modules when ok
+};
+
+/// Extra validation of a scenario directory beyond modules and parameters (for example the
+/// simulator's scenario.yaml); registered by the library that owns the file.
+struct ScenarioValidator {
+  using Check = void (*)(const ConfigPaths& paths);  ///< throws ConfigError
+  ScenarioValidator(const char* name, Check check);
+  const char* name;
+  Check check;
+  const ScenarioValidator* next;
+};
+
+/// Names of the scenario directories under root/Scenarios, sorted.
+std::vector<std::string> listScenarios(const std::filesystem::path& root);
+
+/// Validates one scenario: modules.yaml files, the provider graph, every parameter file along
+/// its search path (also of modules it does not run) and the registered validators.
+ScenarioCheck checkScenario(const std::filesystem::path& root, const std::string& scenario);
+
+}  // namespace cuefusion::app
+
+#define CUEFUSION_SCENARIO_VALIDATOR(id, check)                                                  \
+  namespace {                                                                                    \
+  [[maybe_unused]] const ::cuefusion::app::ScenarioValidator cuefusionValidator##id{#id, check}; \
+  }

@@ -1,0 +1,19 @@
+# LCM message types: every Messages/*.lcm declares one struct of package cuefusion_msgs whose
+# name is the file's name; lcm-gen turns it into <cuefusion_msgs/NAME.hpp> at build time.
+file(GLOB lcm_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
+set(out_dir ${CMAKE_BINARY_DIR}/generated)
+set(headers)
+foreach(lcm_file ${lcm_files})
+  get_filename_component(type ${lcm_file} NAME_WE)
+  set(header ${out_dir}/cuefusion_msgs/${type}.hpp)
+  list(APPEND headers ${header})
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${out_dir} ${lcm_file}
+    DEPENDS ${lcm_file}
+    COMMENT "lcm-gen ${type}")
+endforeach()
+add_custom_target(cuefusion_messages_gen DEPENDS ${headers})
+add_library(cuefusion_messages INTERFACE)
+add_dependencies(cuefusion_messages cuefusion_messages_gen)
+target_include_directories(cuefusion_messages SYSTEM INTERFACE ${out_dir})
+target_link_libraries(cuefusion_messages INTERFACE lcm::lcm)
