@@ -1,0 +1,32 @@
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "Framework/Representation.h"
+
+namespace cuefusion {
+
+/// One obstacle tracked by a Kalman filter, in robot coordinates.
+struct TrackedObstacle {
+  int id = 0;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();     ///< x forward, y left
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d position_covariance = Eigen::Matrix2d::Identity();
+  double distance_m = 0.0;
+  double bearing_rad = 0.0;
+  double last_seen_s = 0.0;
+  int updates = 0;
+  unsigned schemes = 0;  ///< bit mask of ObstacleScheme seen in the last update
+};
+
+/// Bits of TrackedObstacle::schemes.
+enum ObstacleScheme : unsigned { scheme_us = 1U, scheme_vc = 2U, scheme_vm = 4U };
+
+/// The obstacle model's tracks (kept across cycles by its provider).
+struct TrackedObstacles {
+  std::vector<TrackedObstacle> obstacles;
+};
+
+CUEFUSION_PERSISTENT_REPRESENTATION(TrackedObstacles);
+
+}  // namespace cuefusion
