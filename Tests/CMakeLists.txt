@@ -31,3 +31,11 @@ cuefusion_test(test_behavior Behavior cuefusion_behavior)
 cuefusion_test(test_infrastructure Infrastructure cuefusion_all)
 cuefusion_test(test_messages Messages cuefusion_all)
 cuefusion_test(test_scenarios Scenarios "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_app_common>")
+
+# Tests that run the command-line executable need it built first.
+if(TARGET test_config)
+  add_dependencies(test_config cuefusion)
+endif()
+if(TARGET test_scenarios)
+  add_dependencies(test_scenarios cuefusion)
+endif()

@@ -1,0 +1,129 @@
+// check-config over the committed configuration, and its errors on broken scenarios.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+
+#include "Apps/Common/ConfigCheck.h"
+#include "Framework/ConfigPaths.h"
+#include "Framework/Module.h"
+#include "Framework/ModuleRegistry.h"
+#include "Tests/Support/TempConfig.h"
+
+namespace cuefusion {
+
+/// Two toy representations and modules that depend on each other in a cycle.
+struct CheckCycleX {
+  int value = 0;
+};
+CUEFUSION_REPRESENTATION(CheckCycleX);
+struct CheckCycleY {
+  int value = 0;
+};
+CUEFUSION_REPRESENTATION(CheckCycleY);
+class CheckCycleMakerX : public Module<> {
+ public:
+  Requires<CheckCycleY> y{this};
+  Provides<CheckCycleX> x{this};
+  void update(CheckCycleX& out) { out.value = y->value; }
+};
+class CheckCycleMakerY : public Module<> {
+ public:
+  Requires<CheckCycleX> x{this};
+  Provides<CheckCycleY> y{this};
+  void update(CheckCycleY& out) { out.value = x->value; }
+};
+CUEFUSION_MODULE(CheckCycleMakerX, "Test")
+CUEFUSION_MODULE(CheckCycleMakerY, "Test")
+
+namespace {
+
+using test::TempConfig;
+
+/// Runs the cuefusion executable; returns exit status and stdout+stderr.
+std::pair<int, std::string> runCli(const std::string& arguments) {
+  const std::string command =
+      std::string(CUEFUSION_TEST_BINARY_DIR) + "/bin/cuefusion " + arguments + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string output;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) output += buffer.data();
+  const int status = pclose(pipe.release());
+  return {WEXITSTATUS(status), output};
+}
+
+TEST(CheckConfig, EveryCommittedScenarioIsValid) {
+  const auto root = std::filesystem::path(CUEFUSION_SOURCE_DIR) / "Config";
+  const auto scenarios = app::listScenarios(root);
+  ASSERT_FALSE(scenarios.empty());
+  for (const auto& name : scenarios) {
+    const auto check = app::checkScenario(root, name);
+    EXPECT_TRUE(check.ok) << name << ": " << check.error;
+    EXPECT_FALSE(check.order.empty()) << name;
+  }
+}
+
+TEST(CheckConfig, CommittedConfigPassesOnTheCommandLine) {
+  const auto [status, output] = runCli("check-config");
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("valid"), std::string::npos) << output;
+}
+
+TEST(CheckConfig, UnknownParameterKeyFailsWithFileLineAndKey) {
+  TempConfig config;
+  config.write("Default/modules.yaml", "boundary: [SonarData]\n");
+  config.write("Scenarios/broken/modules.yaml", "providers:\n  SonarObstaclePercept: SonarModel\n");
+  const auto file =
+      config.write("Scenarios/broken/SonarModel.yaml", "max_range_m: 1.5\nmax_rnage_m: 2\n");
+  const auto check = app::checkScenario(config.root(), "broken");
+  EXPECT_FALSE(check.ok);
+  EXPECT_NE(check.error.find(file.string() + ":2: key 'max_rnage_m': unknown key"),
+            std::string::npos)
+      << check.error;
+  const auto [status, output] = runCli("check-config --config " + config.root().string());
+  EXPECT_EQ(status, 1) << output;
+  EXPECT_NE(output.find(file.string() + ":2: key 'max_rnage_m'"), std::string::npos) << output;
+}
+
+TEST(CheckConfig, ParameterFileOfAModuleNotScheduledIsStillChecked) {
+  TempConfig config;
+  config.write("Default/modules.yaml", "boundary: [SonarData]\n");
+  config.write("Scenarios/s/modules.yaml", "providers:\n  SonarObstaclePercept: off\n");
+  config.write("Scenarios/s/SonarModel.yaml", "min_range_m: near\n");
+  const auto check = app::checkScenario(config.root(), "s");
+  EXPECT_FALSE(check.ok);
+  EXPECT_NE(check.error.find("key 'min_range_m'"), std::string::npos) << check.error;
+}
+
+TEST(CheckConfig, ParameterFileForAnUnknownModuleIsAnError) {
+  TempConfig config;
+  config.write("Default/modules.yaml", "boundary: [SonarData]\n");
+  config.write("Scenarios/s/modules.yaml", "");
+  config.write("Default/SonarModle.yaml", "min_range_m: 0.1\n");
+  const auto check = app::checkScenario(config.root(), "s");
+  EXPECT_FALSE(check.ok);
+  EXPECT_NE(check.error.find("no module called 'SonarModle'"), std::string::npos) << check.error;
+}
+
+TEST(CheckConfig, ProviderCycleFailsWithThePath) {
+  TempConfig config;
+  config.write("Default/modules.yaml", "");
+  config.write("Scenarios/loop/modules.yaml", "providers:\n  CheckCycleX: CheckCycleMakerX\n");
+  const auto check = app::checkScenario(config.root(), "loop");
+  EXPECT_FALSE(check.ok);
+  EXPECT_NE(check.error.find("CheckCycleMakerX -> CheckCycleMakerY -> CheckCycleMakerX"),
+            std::string::npos)
+      << check.error;
+}
+
+TEST(CheckConfig, CommandLineRejectsBadArguments) {
+  EXPECT_EQ(runCli("check-config --no-such-option").first, 2);
+  EXPECT_EQ(runCli("no-such-command").first, 2);
+  const auto [status, output] = runCli("check-config --help");
+  EXPECT_EQ(status, 0);
+  EXPECT_NE(output.find("--config"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cuefusion

@@ -1,0 +1,78 @@
+// SonarModel: range gating, side and bearing, rejected readings counted.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "Modules/Sensing/SonarModel/SonarModel.h"
+
+namespace cuefusion {
+namespace {
+
+struct SonarFixture : ::testing::Test {
+  SonarData data;
+  SonarModel model;
+  SonarObstaclePercept run(double left_m, double right_m) {
+    data.left_distance_m = left_m;
+    data.right_distance_m = right_m;
+    data.updated = true;
+    model.sonar.bind(data);
+    SonarObstaclePercept out;
+    model.update(out);
+    return out;
+  }
+};
+
+TEST_F(SonarFixture, LeftOnly) {
+  const auto p = run(0.8, 2.5);
+  ASSERT_TRUE(p.valid);
+  EXPECT_EQ(p.side, SonarObstaclePercept::Side::left);
+  EXPECT_DOUBLE_EQ(p.distance_m, 0.8);
+  EXPECT_GT(p.bearing_rad, 0.0);
+}
+
+TEST_F(SonarFixture, RightNearerThanLeft) {
+  const auto p = run(1.2, 0.6);
+  EXPECT_EQ(p.side, SonarObstaclePercept::Side::right);
+  EXPECT_DOUBLE_EQ(p.distance_m, 0.6);
+  EXPECT_LT(p.bearing_rad, 0.0);
+}
+
+TEST_F(SonarFixture, BothWhenReadingsAgree) {
+  const auto p = run(0.70, 0.75);
+  EXPECT_EQ(p.side, SonarObstaclePercept::Side::both);
+  EXPECT_DOUBLE_EQ(p.distance_m, 0.70);
+  EXPECT_NEAR(p.bearing_rad, 0.0, 1e-12);
+}
+
+TEST_F(SonarFixture, BeyondRangeIsNoObstacleAndNotAnError) {
+  const auto p = run(1.6, 2.55);
+  EXPECT_FALSE(p.valid);
+  EXPECT_EQ(p.rejected_readings, 0);
+}
+
+TEST_F(SonarFixture, NaNAndTooNearAreRejectedAndCounted) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto p = run(nan, 0.1);
+  EXPECT_FALSE(p.valid);
+  EXPECT_EQ(p.rejected_readings, 2);
+  p = run(nan, 1.0);
+  EXPECT_TRUE(p.valid);
+  EXPECT_EQ(p.side, SonarObstaclePercept::Side::right);
+  EXPECT_EQ(p.rejected_readings, 1);
+  EXPECT_EQ(model.rejectedTotal(), 3);
+  p = run(std::numeric_limits<double>::infinity(), -1.0);
+  EXPECT_FALSE(p.valid);
+  EXPECT_EQ(model.rejectedTotal(), 5);
+}
+
+TEST_F(SonarFixture, NoNewMeasurementGivesNoObstacle) {
+  data.left_distance_m = 0.5;
+  data.updated = false;
+  model.sonar.bind(data);
+  SonarObstaclePercept out;
+  model.update(out);
+  EXPECT_FALSE(out.valid);
+}
+
+}  // namespace
+}  // namespace cuefusion
