@@ -28,6 +28,11 @@ set_target_properties(lcm::lcm PROPERTIES IMPORTED_LOCATION ${LCM_LIBRARY}
 # Common compile settings for every cuefusion target.
 add_library(cuefusion_options INTERFACE)
 target_compile_options(cuefusion_options INTERFACE -Wall -Wextra -Wpedantic -Werror)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string operator+ at -O2
+# (GCC bug 105329); the warning says nothing about our code there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(cuefusion_options INTERFACE -Wno-restrict)
+endif()
 target_include_directories(cuefusion_options INTERFACE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(cuefusion_options INTERFACE
   CUEFUSION_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
