@@ -33,13 +33,17 @@ Cognition::Cognition(const ConfigPaths& paths, int robot_id)
 
 void Cognition::runCycle() {
   using Clock = std::chrono::steady_clock;
-  for (std::size_t i = 0; i < schedule_.modules.size(); ++i) {
-    const auto begin = Clock::now();
+  // One clock reading per module boundary: the end of one module is the start of the next.
+  auto previous = measure_timing_ ? Clock::now() : Clock::time_point{};
+  for (std::size_t i = 0; i < bound_outputs_.size(); ++i) {
     for (const auto& [output, value] : bound_outputs_[i]) {
       if (!output->type->persistent) output->type->reset(value);
       output->update(value);
     }
-    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+    if (!measure_timing_) continue;
+    const auto now = Clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - previous).count();
+    previous = now;
     auto& t = timing_[i];
     ++t.cycles;
     t.total_ms += ms;

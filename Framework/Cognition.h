@@ -21,6 +21,8 @@ class Cognition {
   void runCycle();
 
   Blackboard& blackboard() { return blackboard_; }
+  /// Per-module timing is on by default; off saves two clock readings per module.
+  void setTimingEnabled(bool enabled) { measure_timing_ = enabled; }
   [[nodiscard]] const std::vector<ModuleTiming>& timing() const { return timing_; }
   [[nodiscard]] std::vector<std::string> order() const;
   [[nodiscard]] const Schedule& schedule() const { return schedule_; }
@@ -32,6 +34,7 @@ class Cognition {
  private:
   Blackboard blackboard_;
   Schedule schedule_;
+  bool measure_timing_ = true;
   std::vector<ModuleTiming> timing_;
   std::vector<std::string> parameter_files_;
   /// Per scheduled module: its enabled outputs with their blackboard storage.
