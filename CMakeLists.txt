@@ -57,8 +57,8 @@ function(cuefusion_area name dir)
   endif()
 endfunction()
 
+cuefusion_area(cuefusion_framework Framework)
 add_subdirectory(Messages)
-cuefusion_area(cuefusion_framework Framework cuefusion_messages)
 cuefusion_area(cuefusion_sim2d Sim2D cuefusion_framework box2d::box2d)
 cuefusion_area(cuefusion_perception Modules/Perception cuefusion_framework)
 cuefusion_area(cuefusion_sensing Modules/Sensing cuefusion_framework)
@@ -78,7 +78,7 @@ foreach(lib cuefusion_perception cuefusion_sensing cuefusion_modeling cuefusion_
     target_link_libraries(cuefusion_all INTERFACE ${lib})
   endif()
 endforeach()
-target_link_libraries(cuefusion_all INTERFACE cuefusion_sim2d cuefusion_framework)
+target_link_libraries(cuefusion_all INTERFACE cuefusion_messages cuefusion_sim2d cuefusion_framework)
 
 add_subdirectory(Apps)
 if(CUEFUSION_BUILD_TESTS)

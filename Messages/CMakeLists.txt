@@ -13,7 +13,10 @@ foreach(lcm_file ${lcm_files})
     COMMENT "lcm-gen ${type}")
 endforeach()
 add_custom_target(cuefusion_messages_gen DEPENDS ${headers})
-add_library(cuefusion_messages INTERFACE)
+
+# Converters between representations and messages, and the cycle log.
+file(GLOB_RECURSE converter_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(cuefusion_messages STATIC ${converter_sources})
 add_dependencies(cuefusion_messages cuefusion_messages_gen)
-target_include_directories(cuefusion_messages SYSTEM INTERFACE ${out_dir})
-target_link_libraries(cuefusion_messages INTERFACE lcm::lcm)
+target_include_directories(cuefusion_messages SYSTEM PUBLIC ${out_dir})
+target_link_libraries(cuefusion_messages PUBLIC cuefusion_framework lcm::lcm)

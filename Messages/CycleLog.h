@@ -1,0 +1,61 @@
+#pragma once
+// Cycle logs: LCM log files (readable by lcm-logplayer / lcm-spy) with each robot's effective
+// parameters once, then per cycle its sensor inputs and its motion output. Event timestamps
+// are simulated time in microseconds, so the same run writes the same bytes.
+
+#include <lcm/lcm-cpp.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include <cuefusion_msgs/FrameInputs.hpp>
+#include <cuefusion_msgs/ModuleParameters.hpp>
+#include <cuefusion_msgs/WalkCommand.hpp>
+
+#include "Framework/Cognition.h"
+
+namespace cuefusion {
+
+/// The channel names of a robot's log events.
+std::string inputsChannel(int robot_id);
+std::string walkChannel(int robot_id);
+std::string parametersChannel(int robot_id);
+
+/// Writes a cycle log.
+class CycleLogWriter {
+ public:
+  /// Opens (truncates) the file; throws Error when it cannot.
+  explicit CycleLogWriter(const std::string& path);
+  /// Each scheduled module's effective parameters.
+  void writeParameters(int robot_id, const Cognition& cognition, double time_s);
+  /// The boundary inputs now on the blackboard (before the cycle runs).
+  void writeInputs(int robot_id, Blackboard& blackboard);
+  /// The motion output now on the blackboard (after the cycle ran).
+  void writeOutputs(int robot_id, Blackboard& blackboard);
+
+ private:
+  template <class Message>
+  void write(const std::string& channel, const Message& message, double time_s);
+  std::unique_ptr<lcm::LogFile> file_;
+  std::string path_;
+};
+
+/// One decoded event of a cycle log.
+using CycleLogEvent = std::variant<cuefusion_msgs::ModuleParameters, cuefusion_msgs::FrameInputs,
+                                   cuefusion_msgs::WalkCommand>;
+
+/// Reads a cycle log event by event; events on other channels are skipped, events that do
+/// not decode are counted and skipped.
+class CycleLogReader {
+ public:
+  explicit CycleLogReader(const std::string& path);
+  std::optional<CycleLogEvent> next();
+  [[nodiscard]] long undecodable() const { return undecodable_; }
+
+ private:
+  std::unique_ptr<lcm::LogFile> file_;
+  long undecodable_ = 0;
+};
+
+}  // namespace cuefusion
