@@ -1,0 +1,301 @@
+#include "Modules/Motion/PotentialField/PotentialFieldNavigator.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "Framework/Math/Pose2DMath.h"
+
+namespace cuefusion {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kMaxDetourRad = 2.6;  // never aim further back than this
+
+bool finite(const FieldObstacle& o) {
+  return o.position_m.allFinite() && o.velocity_mps.allFinite() && o.covariance.allFinite();
+}
+
+/// Standard deviation along the covariance's major axis.
+double majorAxisSigma(const Eigen::Matrix2d& covariance) {
+  const Eigen::Matrix2d symmetric = 0.5 * (covariance + covariance.transpose());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(symmetric, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(0.0, solver.eigenvalues().maxCoeff()));
+}
+
+Eigen::Vector2d unit(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
+
+/// Angular extent (relative to `reference_rad`) of a disc seen from the robot, clipped to
+/// the half-plane ahead (what lies behind cannot block and must not wrap a cluster around).
+std::optional<std::pair<double, double>> extent(const Eigen::Vector2d& centre, double radius,
+                                                double reference_rad) {
+  const double distance = centre.norm();
+  const double middle = normalizeAngle(std::atan2(centre.y(), centre.x()) - reference_rad);
+  const double half = distance <= radius ? kPi / 2.0 : std::asin(radius / distance);
+  const double low = std::max(middle - half, -kPi / 2.0);
+  const double high = std::min(middle + half, kPi / 2.0);
+  if (low >= high) return std::nullopt;
+  return std::pair{low, high};
+}
+
+}  // namespace
+
+WalkCommand clipToWalkLimits(const WalkCommand& c, const PotentialFieldParameters& p) {
+  if (!std::isfinite(c.vx_mps) || !std::isfinite(c.vy_mps) || !std::isfinite(c.omega_radps))
+    return {};
+  const double ax = c.vx_mps >= 0.0 ? p.max_forward_mps : p.max_backward_mps;
+  const double e = std::pow(c.vx_mps / ax, 2) + std::pow(c.vy_mps / p.max_sideways_mps, 2) +
+                   std::pow(c.omega_radps / p.max_turn_radps, 2);
+  if (e <= 1.0) return c;
+  const double s = 1.0 / std::sqrt(e);
+  return {c.vx_mps * s, c.vy_mps * s, c.omega_radps * s};
+}
+
+void PotentialFieldNavigator::resetProgress() {
+  progress_.clear();
+  escape_until_s_.reset();
+}
+
+std::optional<PassSide> PotentialFieldNavigator::committedSide(int id) const {
+  auto it = sides_.find(id);
+  if (it == sides_.end()) return std::nullopt;
+  return it->second;
+}
+
+void PotentialFieldNavigator::commit(int id, PassSide side) {
+  auto [it, inserted] = sides_.try_emplace(id, side);
+  if (!inserted && it->second != side) {
+    ++side_changes_;
+    it->second = side;
+  }
+}
+
+std::vector<PotentialFieldNavigator::Disc> PotentialFieldNavigator::makeDiscs(
+    const PotentialFieldParameters& p, const std::vector<FieldObstacle>& obstacles) {
+  std::vector<Disc> discs;
+  for (const auto& o : obstacles) {
+    if (!finite(o)) {
+      ++rejected_obstacles_;
+      continue;
+    }
+    const double distance = o.position_m.norm();
+    const Eigen::Vector2d towards =
+        distance > 1e-6 ? Eigen::Vector2d(o.position_m / distance) : Eigen::Vector2d::UnitX();
+    const double inflation = std::min(p.max_uncertainty_inflation_m,
+                                      p.uncertainty_sigmas * majorAxisSigma(o.covariance));
+    // Only the obstacle's own approach counts: the robot's motion is what the field steers.
+    const double closing = std::max(0.0, -o.velocity_mps.dot(towards));
+    const double base = p.robot_radius_m + p.clearance_margin_m + p.obstacle_radius_m + inflation;
+    discs.push_back({o.id, o.position_m, base + p.approach_time_s * closing, false});
+    // A moving obstacle also blocks where it will be until the robot could get there: its
+    // swept path, sampled as discs, so that a crossing robot is passed behind.
+    if (o.velocity_mps.norm() < 0.02) continue;
+    const double until_s =
+        std::min(p.prediction_time_s, std::max(0.0, distance - base) / p.max_forward_mps);
+    const double step = std::max(p.prediction_step_s, 0.05);  // a zero step would never end
+    for (double t = step; t < until_s + step; t += step)
+      discs.push_back({o.id, o.position_m + o.velocity_mps * std::min(t, until_s), base, true});
+  }
+  return discs;
+}
+
+void PotentialFieldNavigator::releaseSides(const PotentialFieldParameters& p,
+                                           const Eigen::Vector2d& target_robot) {
+  const Eigen::Vector2d ahead = target_robot.norm() > 1e-6
+                                    ? Eigen::Vector2d(target_robot.normalized())
+                                    : Eigen::Vector2d::UnitX();
+  for (auto it = sides_.begin(); it != sides_.end();) {
+    bool keep = false;
+    for (const auto& d : discs_) {
+      if (d.id != it->first || d.predicted) continue;
+      const bool passed = d.centre.dot(ahead) < 0.0;
+      const bool far = d.centre.norm() - d.radius > p.release_clearance_m;
+      keep = !passed && !far;
+    }
+    it = keep ? std::next(it) : sides_.erase(it);
+  }
+}
+
+double PotentialFieldNavigator::detourOffset(const PotentialFieldParameters& p, double target_angle,
+                                             double target_distance, bool& detouring) {
+  // Clusters: discs the robot cannot pass between (their inflated radii overlap).
+  const std::size_t n = discs_.size();
+  std::vector<std::size_t> cluster(n);
+  std::iota(cluster.begin(), cluster.end(), 0);
+  auto root = [&](std::size_t i) {
+    while (cluster[i] != i) i = cluster[i] = cluster[cluster[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (discs_[i].id == discs_[j].id ||
+          (discs_[i].centre - discs_[j].centre).norm() < discs_[i].radius + discs_[j].radius)
+        cluster[root(i)] = root(j);
+
+  double offset = 0.0;
+  std::optional<PassSide> chosen;
+  std::vector<bool> handled(n, false);
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    // The nearest cluster that blocks the current direction.
+    std::optional<std::size_t> blocking;
+    double blocking_clearance = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t r = root(i);
+      if (r != i || handled[r]) continue;
+      double low = kPi, high = -kPi, clearance = 1e9;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (root(j) != r) continue;
+        const auto range = extent(discs_[j].centre, discs_[j].radius, target_angle + offset);
+        if (!range) continue;
+        low = std::min(low, range->first);
+        high = std::max(high, range->second);
+        clearance = std::min(clearance, discs_[j].centre.norm() - discs_[j].radius);
+      }
+      const bool in_way = low < 0.0 && high > 0.0 && clearance < p.detour_lookahead_m &&
+                          clearance < target_distance;
+      if (in_way && (!blocking || clearance < blocking_clearance)) {
+        blocking = r;
+        blocking_clearance = clearance;
+      }
+    }
+    if (!blocking) break;
+    handled[*blocking] = true;
+    double low = kPi, high = -kPi;
+    std::optional<PassSide> remembered;
+    double remembered_distance = 1e9;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (root(j) != *blocking) continue;
+      if (const auto range = extent(discs_[j].centre, discs_[j].radius, target_angle + offset)) {
+        low = std::min(low, range->first);
+        high = std::max(high, range->second);
+      }
+      const auto side = committedSide(discs_[j].id);
+      if (side && discs_[j].centre.norm() < remembered_distance) {
+        remembered = side;
+        remembered_distance = discs_[j].centre.norm();
+      }
+    }
+    // Side: the one already chosen this step (no zig-zag between clusters), else the
+    // remembered one (hysteresis), else the escape side while escaping, else the shorter
+    // detour (ties go left).
+    PassSide side = high <= -low + 1e-3 ? PassSide::left : PassSide::right;
+    if (escape_until_s_) side = escape_side_;
+    if (remembered) side = *remembered;
+    if (chosen) side = *chosen;
+    chosen = side;
+    for (std::size_t j = 0; j < n; ++j)
+      if (root(j) == *blocking) commit(discs_[j].id, side);
+    offset += side == PassSide::left ? high + p.edge_offset_rad : low - p.edge_offset_rad;
+    offset = std::clamp(offset, -kMaxDetourRad, kMaxDetourRad);
+    detouring = true;
+  }
+  return offset;
+}
+
+void PotentialFieldNavigator::updateStagnation(const PotentialFieldParameters& p, double time_s,
+                                               double distance) {
+  if (escape_until_s_ && time_s >= *escape_until_s_) {
+    escape_until_s_.reset();
+    last_escape_end_s_ = time_s;
+    progress_.clear();
+  }
+  progress_.emplace_back(time_s, distance);
+  while (progress_.size() > 1 && progress_.front().first < time_s - p.stagnation_window_s)
+    progress_.pop_front();
+  const auto& [oldest_time, oldest_distance] = progress_.front();
+  const bool full_window = time_s - oldest_time >= 0.9 * p.stagnation_window_s;
+  const bool stuck = oldest_distance - distance < p.stagnation_progress_m;
+  if (escape_until_s_ || !full_window || !stuck || distance <= p.slow_down_distance_m) return;
+  // Escape towards the side committed for the nearest obstacle; if the last escape ended
+  // recently without helping, try the other side.
+  PassSide side = PassSide::left;
+  double nearest = 1e9;
+  for (const auto& d : discs_) {
+    const auto committed = committedSide(d.id);
+    if (committed && !d.predicted && d.centre.norm() < nearest) {
+      nearest = d.centre.norm();
+      side = *committed;
+    }
+  }
+  if (time_s - last_escape_end_s_ < p.stagnation_window_s * 1.5)
+    side = escape_side_ == PassSide::left ? PassSide::right : PassSide::left;
+  escape_side_ = side;
+  escape_until_s_ = time_s + p.escape_duration_s;
+  ++escapes_;
+  progress_.clear();
+}
+
+NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, double time_s,
+                                             const Eigen::Vector2d& target_robot,
+                                             double speed_fraction,
+                                             const std::vector<FieldObstacle>& obstacles) {
+  NavigationStep result;
+  discs_ = makeDiscs(p, obstacles);
+  releaseSides(p, target_robot);
+  const double speed = std::clamp(std::isfinite(speed_fraction) ? speed_fraction : 0.0, 0.0, 1.0);
+
+  // Safety: back off from everything inside the safety radius (or stop).
+  Eigen::Vector2d away = Eigen::Vector2d::Zero();
+  for (const auto& d : discs_) {
+    const double distance = d.centre.norm();
+    if (d.predicted || distance >= p.safety_radius_m) continue;
+    const Eigen::Vector2d from =
+        distance > 1e-6 ? Eigen::Vector2d(d.centre / distance) : Eigen::Vector2d::UnitX();
+    away -= from * (p.safety_radius_m - distance + 1e-3);
+  }
+  if (!away.isZero()) {
+    result.safety_stop = true;
+    result.direction = away.normalized();
+    const Eigen::Vector2d v = result.direction * p.back_off_mps;
+    result.command = clipToWalkLimits({v.x(), v.y(), 0.0}, p);
+    progress_.clear();
+    return result;
+  }
+
+  const double distance = target_robot.norm();
+  if (!target_robot.allFinite() || distance < p.arrival_distance_m) {
+    result.arrived = target_robot.allFinite();
+    progress_.clear();
+    return result;
+  }
+  updateStagnation(p, time_s, distance);
+
+  const double target_angle = std::atan2(target_robot.y(), target_robot.x());
+  double offset = detourOffset(p, target_angle, distance, result.detouring);
+  if (escape_until_s_) {
+    result.escaping = true;
+    offset += (escape_side_ == PassSide::left ? 1.0 : -1.0) * p.escape_angle_rad;
+    offset = std::clamp(offset, -kMaxDetourRad, kMaxDetourRad);
+  }
+  const double attraction = std::min(1.0, distance / p.slow_down_distance_m);
+  Eigen::Vector2d force = attraction * unit(target_angle + offset);
+  for (const auto& d : discs_) {
+    if (d.predicted) continue;
+    const double clearance = d.centre.norm() - d.radius;
+    if (clearance >= p.influence_clearance_m) continue;
+    const double magnitude = std::min(
+        p.max_repulsion,
+        p.repulsion_gain * (1.0 / std::max(clearance, 1e-2) - 1.0 / p.influence_clearance_m));
+    force -= magnitude * d.centre.normalized();
+  }
+  if (force.norm() < 1e-9) return result;
+  result.direction = force.normalized();
+
+  // Turn to face the walk direction; translation gets what the ellipsoid leaves.
+  const double heading_error = std::atan2(result.direction.y(), result.direction.x());
+  const double omega = std::clamp(p.turn_gain * heading_error, -p.max_turn_radps, p.max_turn_radps);
+  const double rotation_share = std::pow(omega / p.max_turn_radps, 2);
+  const double ax = result.direction.x() >= 0.0 ? p.max_forward_mps : p.max_backward_mps;
+  const double along = 1.0 / std::sqrt(std::pow(result.direction.x() / ax, 2) +
+                                       std::pow(result.direction.y() / p.max_sideways_mps, 2));
+  const double magnitude =
+      along * std::sqrt(std::max(0.0, 1.0 - rotation_share)) * std::min(1.0, force.norm()) * speed;
+  const Eigen::Vector2d v = result.direction * magnitude;
+  result.command = clipToWalkLimits({v.x(), v.y(), omega}, p);
+  return result;
+}
+
+}  // namespace cuefusion

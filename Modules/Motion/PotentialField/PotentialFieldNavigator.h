@@ -1,0 +1,97 @@
+#pragma once
+// The potential-field navigator (paper §4.3) as a library, independent of the blackboard so
+// that it can be driven by a module, a test's kinematic loop or a tool.
+
+#include <Eigen/Core>
+#include <deque>
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "Modules/Motion/PotentialField/PotentialFieldParameters.h"
+
+namespace cuefusion {
+
+/// An obstacle as the navigator sees it, in robot coordinates.
+struct FieldObstacle {
+  int id = 0;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< over ground, robot axes
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();    ///< of position_m
+};
+
+/// A body velocity command in robot coordinates.
+struct WalkCommand {
+  double vx_mps = 0.0;
+  double vy_mps = 0.0;
+  double omega_radps = 0.0;
+};
+
+/// Which side of an obstacle the robot passes: left means the obstacle stays on its right.
+enum class PassSide { left = 1, right = -1 };
+
+/// What the navigator decided in one step (for tests, logs and the head).
+struct NavigationStep {
+  WalkCommand command;
+  Eigen::Vector2d direction = Eigen::Vector2d::Zero();  ///< unit walk direction (zero: none)
+  bool arrived = false;
+  bool safety_stop = false;  ///< an obstacle is inside the safety radius: backing off
+  bool detouring = false;    ///< aiming past a blocking cluster's edge
+  bool escaping = false;     ///< stagnation detected: escape rotation active
+};
+
+/// Scales (vx, vy, omega) uniformly into the walking engine's ellipsoid
+/// (vx/ax)^2 + (vy/ay)^2 + (omega/aw)^2 <= 1, ax depending on the sign of vx.
+WalkCommand clipToWalkLimits(const WalkCommand& command, const PotentialFieldParameters& p);
+
+/// Attraction to a target, repulsion from inflated obstacles, detours past blocking clusters
+/// on a committed side, back-off inside the safety radius and escape from stagnation.
+/// Keeps state between steps (committed sides, progress history); deterministic.
+class PotentialFieldNavigator {
+ public:
+  /// One control step at time_s towards target_robot (robot frame).
+  NavigationStep step(const PotentialFieldParameters& p, double time_s,
+                      const Eigen::Vector2d& target_robot, double speed_fraction,
+                      const std::vector<FieldObstacle>& obstacles);
+
+  /// Forgets progress history and escapes (committed sides are kept: they are about
+  /// obstacles, not about the target).
+  void resetProgress();
+
+  /// The committed side for obstacle `id`, if any.
+  [[nodiscard]] std::optional<PassSide> committedSide(int id) const;
+  /// How often an obstacle's committed side was overwritten by the other one.
+  [[nodiscard]] int sideChanges() const { return side_changes_; }
+  /// How many escapes were started.
+  [[nodiscard]] int escapes() const { return escapes_; }
+  /// Obstacles skipped because of non-finite values.
+  [[nodiscard]] long rejectedObstacles() const { return rejected_obstacles_; }
+
+ private:
+  struct Disc {
+    int id;
+    Eigen::Vector2d centre;
+    double radius;  ///< robot radius + margin + effective obstacle radius
+    bool predicted;
+  };
+  std::vector<Disc> makeDiscs(const PotentialFieldParameters& p,
+                              const std::vector<FieldObstacle>& obstacles);
+  void releaseSides(const PotentialFieldParameters& p, const Eigen::Vector2d& target_robot);
+  double detourOffset(const PotentialFieldParameters& p, double target_angle,
+                      double target_distance, bool& detouring);
+  void updateStagnation(const PotentialFieldParameters& p, double time_s, double distance);
+  void commit(int id, PassSide side);
+
+  std::vector<Disc> discs_;
+  std::map<int, PassSide> sides_;
+  std::deque<std::pair<double, double>> progress_;  ///< (time, target distance)
+  std::optional<double> escape_until_s_;
+  double last_escape_end_s_ = -1e9;
+  PassSide escape_side_ = PassSide::left;
+  int side_changes_ = 0;
+  int escapes_ = 0;
+  long rejected_obstacles_ = 0;
+};
+
+}  // namespace cuefusion

@@ -1,0 +1,75 @@
+#pragma once
+
+namespace cuefusion {
+
+/// Tuning of the potential-field navigator (paper §4.3); the PotentialFieldWalker's
+/// parameters. Distances are between centres unless named a clearance.
+struct PotentialFieldParameters {
+  // Geometry.
+  double robot_radius_m = 0.15;      ///< NAO footprint radius
+  double obstacle_radius_m = 0.15;   ///< tracked obstacles are robots of the same size
+  double clearance_margin_m = 0.06;  ///< wanted free space between the two footprints
+  // Inflation of an obstacle's radius (its uncertainty and its approach).
+  double uncertainty_sigmas = 2.0;           ///< times the covariance's major-axis std dev
+  double max_uncertainty_inflation_m = 0.4;  ///< cap for very uncertain tracks
+  double approach_time_s = 0.8;              ///< inflation = closing speed * this
+  double prediction_time_s = 3.0;  ///< a moving obstacle blocks its path up to this far ahead
+  double prediction_step_s = 0.4;  ///< sampling of that swept path
+  // Attraction and repulsion.
+  double slow_down_distance_m = 0.3;   ///< attraction shrinks linearly inside this
+  double arrival_distance_m = 0.04;    ///< no translation nearer than this
+  double influence_clearance_m = 0.5;  ///< repulsion acts while the clearance is below this
+  double repulsion_gain = 0.04;        ///< Khatib gain: gain * (1/clearance - 1/influence)
+  double max_repulsion = 4.0;          ///< cap (attraction has magnitude 1)
+  // Detour around obstacles in the way, with a committed side (hysteresis).
+  double detour_lookahead_m = 2.0;   ///< clusters with a larger clearance are ignored
+  double edge_offset_rad = 0.12;     ///< aim this far beyond a blocking cluster's edge
+  double release_clearance_m = 1.2;  ///< forget a side when this far away
+  // Safety.
+  double safety_radius_m = 0.34;  ///< centre distance below which the robot backs off
+  double back_off_mps = 0.08;     ///< 0: stop instead of backing off
+  // Escape from local minima.
+  double stagnation_window_s = 2.5;     ///< progress is judged over this time
+  double stagnation_progress_m = 0.08;  ///< less progress than this is stagnation
+  double escape_duration_s = 2.0;
+  double escape_angle_rad = 1.1;  ///< attraction rotated this far towards the escape side
+  // Walking engine limits (elliptic in vx, vy and omega together).
+  double max_forward_mps = 0.25;
+  double max_backward_mps = 0.15;
+  double max_sideways_mps = 0.15;
+  double max_turn_radps = 1.0;
+  double turn_gain = 1.0;  ///< omega = gain * heading error of the walk direction
+
+  template <class V>
+  void visit(V& v) {
+    v("robot_radius_m", robot_radius_m);
+    v("obstacle_radius_m", obstacle_radius_m);
+    v("clearance_margin_m", clearance_margin_m);
+    v("uncertainty_sigmas", uncertainty_sigmas);
+    v("max_uncertainty_inflation_m", max_uncertainty_inflation_m);
+    v("approach_time_s", approach_time_s);
+    v("prediction_time_s", prediction_time_s);
+    v("prediction_step_s", prediction_step_s);
+    v("slow_down_distance_m", slow_down_distance_m);
+    v("arrival_distance_m", arrival_distance_m);
+    v("influence_clearance_m", influence_clearance_m);
+    v("repulsion_gain", repulsion_gain);
+    v("max_repulsion", max_repulsion);
+    v("detour_lookahead_m", detour_lookahead_m);
+    v("edge_offset_rad", edge_offset_rad);
+    v("release_clearance_m", release_clearance_m);
+    v("safety_radius_m", safety_radius_m);
+    v("back_off_mps", back_off_mps);
+    v("stagnation_window_s", stagnation_window_s);
+    v("stagnation_progress_m", stagnation_progress_m);
+    v("escape_duration_s", escape_duration_s);
+    v("escape_angle_rad", escape_angle_rad);
+    v("max_forward_mps", max_forward_mps);
+    v("max_backward_mps", max_backward_mps);
+    v("max_sideways_mps", max_sideways_mps);
+    v("max_turn_radps", max_turn_radps);
+    v("turn_gain", turn_gain);
+  }
+};
+
+}  // namespace cuefusion

@@ -1,0 +1,335 @@
+// PotentialFieldWalker on constructed inputs and in a closed loop on a kinematic robot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "Framework/Math/Pose2DMath.h"
+#include "Modules/Motion/PotentialFieldWalker/PotentialFieldWalker.h"
+
+namespace cuefusion {
+namespace {
+
+/// A static or moving obstacle in field coordinates.
+struct WorldObstacle {
+  int id;
+  Eigen::Vector2d position;
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+};
+
+/// The walker bound to inputs the test owns.
+struct Harness {
+  PotentialFieldWalker walker;
+  FrameInfo frame;
+  MotionRequest motion;
+  RobotPose pose;
+  TrackedObstacles tracked;
+  WalkRequest out;
+
+  Harness() {
+    walker.frame.bind(frame);
+    walker.motion.bind(motion);
+    walker.pose.bind(pose);
+    walker.obstacles.bind(tracked);
+    motion.mode = MotionRequest::Mode::walk_to_target;
+    pose.valid = true;
+  }
+  void target(double x, double y) { motion.target_field.translation_m = {x, y}; }
+  void obstacle(int id, double x, double y, double sigma = 0.0, Eigen::Vector2d v = {0, 0}) {
+    TrackedObstacle o;
+    o.id = id;
+    o.position_m = {x, y};
+    o.velocity_mps = v;
+    o.position_covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
+    tracked.obstacles.push_back(o);
+  }
+  WalkRequest run() {
+    walker.update(out);
+    frame.time_s += frame.cycle_time_s;
+    ++frame.cycle;
+    return out;
+  }
+};
+
+/// Result of a closed-loop run.
+struct LoopResult {
+  bool reached = false;
+  double min_centre_distance_m = 1e9;
+  std::vector<Eigen::Vector2d> path;
+};
+
+/// Integrates the walk command on an exact kinematic robot (no slip) for `seconds`.
+LoopResult simulate(Harness& h, std::vector<WorldObstacle> world, double seconds,
+                    double tolerance_m, double noise_m = 0.0, std::uint64_t seed = 1) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  LoopResult run;
+  const double dt = h.frame.cycle_time_s;
+  for (int i = 0; i < static_cast<int>(seconds / dt); ++i) {
+    h.tracked.obstacles.clear();
+    for (auto& o : world) {
+      const Eigen::Vector2d rel = inverseTransformPoint(h.pose.pose, o.position);
+      const Eigen::Vector2d measured = rel + Eigen::Vector2d(noise(rng), noise(rng)) * noise_m;
+      const Eigen::Vector2d v = Eigen::Rotation2Dd(-h.pose.pose.rotation_rad) * o.velocity;
+      h.obstacle(o.id, measured.x(), measured.y(), std::max(noise_m, 0.02), v);
+      run.min_centre_distance_m = std::min(run.min_centre_distance_m, rel.norm());
+    }
+    const WalkRequest w = h.run();
+    Pose2D& p = h.pose.pose;
+    p.translation_m +=
+        Eigen::Rotation2Dd(p.rotation_rad) * Eigen::Vector2d(w.vx_mps, w.vy_mps) * dt;
+    p.rotation_rad = normalizeAngle(p.rotation_rad + w.omega_radps * dt);
+    for (auto& o : world) o.position += o.velocity * dt;
+    run.path.push_back(p.translation_m);
+    if ((p.translation_m - h.motion.target_field.translation_m).norm() < tolerance_m) {
+      run.reached = true;
+      break;
+    }
+  }
+  return run;
+}
+
+double ellipsoid(const WalkRequest& w, const PotentialFieldParameters& p) {
+  const double ax = w.vx_mps >= 0 ? p.max_forward_mps : p.max_backward_mps;
+  return std::pow(w.vx_mps / ax, 2) + std::pow(w.vy_mps / p.max_sideways_mps, 2) +
+         std::pow(w.omega_radps / p.max_turn_radps, 2);
+}
+
+TEST(PotentialFieldWalker, FreePathWalksStraightAtTargetAtMaxSpeed) {
+  Harness h;
+  h.target(3.0, 0.0);
+  const WalkRequest w = h.run();
+  EXPECT_DOUBLE_EQ(w.vx_mps, h.walker.parameters().max_forward_mps);
+  EXPECT_DOUBLE_EQ(w.vy_mps, 0.0);
+  EXPECT_DOUBLE_EQ(w.omega_radps, 0.0);
+}
+
+TEST(PotentialFieldWalker, TargetInFieldCoordinatesGoesThroughRobotPose) {
+  Harness h;
+  h.pose.pose = {{1.0, 1.0}, std::numbers::pi / 2};  // facing +y
+  h.target(1.0, -2.0);                               // straight behind the robot
+  const WalkRequest w = h.run();
+  // Turns in place at full rate to face a walk direction behind it.
+  EXPECT_NEAR(w.vx_mps, 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(w.omega_radps), h.walker.parameters().max_turn_radps, 1e-9);
+  h.target(1.0, 4.0);  // ahead
+  EXPECT_DOUBLE_EQ(h.run().vx_mps, h.walker.parameters().max_forward_mps);
+}
+
+TEST(PotentialFieldWalker, StandRequestGivesZeroAndInvalidPoseIsCounted) {
+  Harness h;
+  h.target(3.0, 0.0);
+  h.motion.mode = MotionRequest::Mode::stand;
+  WalkRequest w = h.run();
+  EXPECT_EQ(w.vx_mps, 0.0);
+  h.motion.mode = MotionRequest::Mode::walk_to_target;
+  h.pose.valid = false;
+  w = h.run();
+  EXPECT_EQ(w.vx_mps, 0.0);
+  EXPECT_EQ(h.walker.invalidInputCycles(), 1);
+  h.pose.valid = true;
+  h.target(std::nan(""), 0.0);
+  w = h.run();
+  EXPECT_EQ(w.vx_mps, 0.0);
+  EXPECT_EQ(h.walker.invalidInputCycles(), 2);
+}
+
+TEST(PotentialFieldWalker, NonFiniteObstacleIsSkippedAndCounted) {
+  Harness h;
+  h.target(3.0, 0.0);
+  h.obstacle(1, std::nan(""), 0.0);
+  const WalkRequest w = h.run();
+  EXPECT_DOUBLE_EQ(w.vx_mps, h.walker.parameters().max_forward_mps);
+  EXPECT_EQ(h.walker.navigator().rejectedObstacles(), 1);
+}
+
+TEST(PotentialFieldWalker, ObstacleAheadDeflectsAwayFromItsSide) {
+  Harness h;
+  h.target(3.0, 0.0);
+  h.obstacle(7, 1.0, 0.08);  // slightly left of the path
+  const WalkRequest w = h.run();
+  EXPECT_TRUE(h.walker.lastStep().detouring);
+  EXPECT_LT(h.walker.lastStep().direction.y(), 0.0);  // goes right
+  EXPECT_LT(w.omega_radps, 0.0);
+  EXPECT_EQ(h.walker.navigator().committedSide(7), PassSide::right);
+}
+
+TEST(PotentialFieldWalker, ObstacleAheadKeepsClearanceInClosedLoop) {
+  Harness h;
+  h.target(4.0, 0.2);
+  const LoopResult run = simulate(h, {{1, {2.0, 0.1}}}, 40.0, 0.05);
+  EXPECT_TRUE(run.reached);
+  const auto& p = h.walker.parameters();
+  // Footprints never touch and the wanted margin is (nearly) kept.
+  EXPECT_GT(run.min_centre_distance_m,
+            p.robot_radius_m + p.obstacle_radius_m + 0.5 * p.clearance_margin_m);
+}
+
+TEST(PotentialFieldWalker, UncertaintyInflatesTheObstacle) {
+  Harness certain;
+  certain.target(3.0, 0.0);
+  certain.obstacle(1, 1.0, 0.45, 0.01);
+  certain.run();
+  EXPECT_FALSE(certain.walker.lastStep().detouring);
+  Harness uncertain;
+  uncertain.target(3.0, 0.0);
+  uncertain.obstacle(1, 1.0, 0.45, 0.15);
+  uncertain.run();
+  EXPECT_TRUE(uncertain.walker.lastStep().detouring);
+  EXPECT_LT(uncertain.walker.lastStep().direction.y(), 0.0);
+}
+
+TEST(PotentialFieldWalker, ApproachingObstacleIsAvoidedEarlier) {
+  Harness still;
+  still.target(3.0, 0.0);
+  still.obstacle(1, 1.4, 0.5);
+  still.run();
+  EXPECT_FALSE(still.walker.lastStep().detouring);
+  Harness approaching;
+  approaching.target(3.0, 0.0);
+  approaching.obstacle(1, 1.4, 0.5, 0.0, {-0.4, 0.0});
+  approaching.run();
+  EXPECT_TRUE(approaching.walker.lastStep().detouring);
+}
+
+TEST(PotentialFieldWalker, CrossingObstacleIsPassedBehind) {
+  Harness h;
+  h.target(4.0, 0.0);
+  // Crosses the path from right to left: passing behind it means passing right.
+  h.obstacle(3, 1.2, -0.3, 0.02, {0.0, 0.3});
+  h.run();
+  EXPECT_EQ(h.walker.navigator().committedSide(3), PassSide::right);
+}
+
+TEST(PotentialFieldWalker, TargetStraightBehindObstacleWithoutOscillation) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Harness h;
+    h.target(3.0, 0.0);
+    // Noisy measurements make left and right look better in turn; the side must hold.
+
+    const LoopResult run = simulate(h, {{5, {1.5, 0.0}}}, 40.0, 0.05, 0.03, seed);
+    EXPECT_TRUE(run.reached) << "seed " << seed;
+    EXPECT_EQ(h.walker.navigator().sideChanges(), 0) << "seed " << seed;
+    EXPECT_GT(run.min_centre_distance_m, 0.3) << "seed " << seed;
+    // The path stays on one side of the obstacle's line while passing it.
+    int sign = 0;
+    for (const auto& q : run.path) {
+      if (std::abs(q.y()) < 0.05 || q.x() < 0.5 || q.x() > 2.5) continue;
+      const int s = q.y() > 0 ? 1 : -1;
+      if (sign == 0) sign = s;
+      EXPECT_EQ(s, sign) << "seed " << seed << " flipped at x=" << q.x();
+      if (s != sign) break;
+    }
+    EXPECT_NE(sign, 0);
+  }
+}
+
+/// Did the path cross the segment between the two obstacles (x = 1.5, |y| < half_gap)?
+bool passedBetween(const LoopResult& run, double half_gap) {
+  for (std::size_t i = 1; i < run.path.size(); ++i) {
+    const auto& a = run.path[i - 1];
+    const auto& b = run.path[i];
+    if ((a.x() - 1.5) * (b.x() - 1.5) > 0 || a.x() == b.x()) continue;
+    const double y = a.y() + (b.y() - a.y()) * (1.5 - a.x()) / (b.x() - a.x());
+    if (std::abs(y) < half_gap) return true;
+  }
+  return false;
+}
+
+TEST(PotentialFieldWalker, NarrowGapIsPassedWhenWideEnough) {
+  Harness h;
+  h.target(3.5, 0.0);
+  const auto& p = h.walker.parameters();
+  // Free space between the footprints: robot width plus both margins plus 10 cm.
+  const double free = 2 * (p.robot_radius_m + p.clearance_margin_m) + 0.10;
+  const double half = 0.5 * free + p.obstacle_radius_m;
+  const LoopResult run = simulate(h, {{1, {1.5, half}}, {2, {1.5, -half}}}, 40.0, 0.05);
+  EXPECT_TRUE(run.reached);
+  EXPECT_TRUE(passedBetween(run, half));
+  EXPECT_GT(run.min_centre_distance_m, p.robot_radius_m + p.obstacle_radius_m);
+}
+
+TEST(PotentialFieldWalker, NarrowGapIsAvoidedWhenTooNarrow) {
+  Harness h;
+  h.target(3.5, 0.0);
+  const auto& p = h.walker.parameters();
+  // The robot would fit physically (2 cm to spare) but not with its margins.
+  const double free = 2 * p.robot_radius_m + 0.02;
+  const double half = 0.5 * free + p.obstacle_radius_m;
+  const LoopResult run = simulate(h, {{1, {1.5, half}}, {2, {1.5, -half}}}, 60.0, 0.05);
+  EXPECT_FALSE(passedBetween(run, half));
+  EXPECT_TRUE(run.reached);  // goes around both
+  EXPECT_GT(run.min_centre_distance_m, p.robot_radius_m + p.obstacle_radius_m);
+}
+
+TEST(PotentialFieldWalker, BacksOffInsideSafetyRadiusAndStopsWithoutBackOff) {
+  Harness h;
+  h.target(3.0, 0.0);
+  h.obstacle(1, 0.25, 0.1);
+  WalkRequest w = h.run();
+  EXPECT_TRUE(h.walker.lastStep().safety_stop);
+  EXPECT_LT(w.vx_mps, 0.0);  // away from the obstacle ahead-left
+  EXPECT_LT(w.vy_mps, 0.0);
+  EXPECT_EQ(w.omega_radps, 0.0);
+  PotentialFieldParameters p = h.walker.parameters();
+  p.back_off_mps = 0.0;
+  h.walker.setParameters(p);
+  w = h.run();
+  EXPECT_TRUE(h.walker.lastStep().safety_stop);
+  EXPECT_EQ(w.vx_mps, 0.0);
+  EXPECT_EQ(w.vy_mps, 0.0);
+  EXPECT_EQ(w.omega_radps, 0.0);
+}
+
+TEST(PotentialFieldWalker, OutputRespectsWalkLimitsAndSpeedFraction) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int i = 0; i < 2000; ++i) {
+    Harness h;
+    h.target(u(rng), u(rng));
+    h.motion.speed_fraction = 0.5;
+    for (int k = 0; k < 3; ++k)
+      h.obstacle(k, u(rng) * 0.5, u(rng) * 0.5, 0.05, {u(rng) * 0.1, u(rng) * 0.1});
+    const WalkRequest w = h.run();
+    ASSERT_LE(ellipsoid(w, h.walker.parameters()), 1.0 + 1e-9);
+    if (!h.walker.lastStep().safety_stop) {
+      const double ax = w.vx_mps >= 0 ? 0.25 : 0.15;
+      ASSERT_LE(std::pow(w.vx_mps / ax, 2) + std::pow(w.vy_mps / 0.15, 2), 0.25 + 1e-9);
+    }
+  }
+  Harness h;
+  h.target(3.0, 0.0);
+  h.motion.speed_fraction = 0.5;
+  EXPECT_DOUBLE_EQ(h.run().vx_mps, 0.125);
+}
+
+TEST(PotentialFieldWalker, EscapesLocalMinimumOfWall) {
+  // A U-shaped trap opening towards the robot: the field's minimum is inside it.
+  Harness h;
+  h.target(4.0, 0.0);
+  std::vector<WorldObstacle> wall;
+  int id = 0;
+  for (double y = -1.0; y <= 1.01; y += 0.25) wall.push_back({id++, {2.0, y}});
+  for (double x = 1.0; x < 2.0; x += 0.25) {
+    wall.push_back({id++, {x, 1.0}});
+    wall.push_back({id++, {x, -1.0}});
+  }
+  const LoopResult run = simulate(h, wall, 120.0, 0.1);
+  EXPECT_TRUE(run.reached);
+  EXPECT_GT(run.min_centre_distance_m, 0.3);
+}
+
+TEST(PotentialFieldWalker, DeterministicForSameInputs) {
+  auto once = [] {
+    Harness h;
+    h.target(3.0, 0.0);
+    return simulate(h, {{5, {1.5, 0.0}}}, 20.0, 0.05, 0.03, 9).path;
+  };
+  const auto a = once();
+  const auto b = once();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]);
+}
+
+}  // namespace
+}  // namespace cuefusion
