@@ -1,0 +1,13 @@
+# Scheme VC: colour map learned by `cuefusion learn vision` (Config/Learned/color_map.bin).
+table_file: color_map.bin
+min_region_pixels: 8
+detector:
+  min_part_pixels: 12
+  group_gap_factor: 1.5
+  min_group_gap_px: 4
+  min_group_pixels: 30
+  white_search_factor: 2.5
+  min_white_ratio: 0.5
+  robot_height_m: 0.58
+  robot_width_m: 0.3
+  border_margin_px: 1

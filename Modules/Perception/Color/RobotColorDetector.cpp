@@ -1,0 +1,137 @@
+#include "Modules/Perception/Color/RobotColorDetector.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "Framework/Math/CameraGeometry.h"
+
+namespace cuefusion {
+namespace {
+
+struct Box {
+  int x0, y0, x1, y1;  // inclusive
+  [[nodiscard]] Box expanded(int d) const { return {x0 - d, y0 - d, x1 + d, y1 + d}; }
+  [[nodiscard]] bool overlaps(const Box& o) const {
+    return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1;
+  }
+  void add(const Box& o) {
+    x0 = std::min(x0, o.x0);
+    y0 = std::min(y0, o.y0);
+    x1 = std::max(x1, o.x1);
+    y1 = std::max(y1, o.y1);
+  }
+  [[nodiscard]] int height() const { return y1 - y0 + 1; }
+  [[nodiscard]] int width() const { return x1 - x0 + 1; }
+};
+
+Box boxOf(const ColorRegion& r) { return {r.x_min_px, r.y_min_px, r.x_max_px, r.y_max_px}; }
+
+bool isTeamColor(ColorClass c) { return c == ColorClass::robot_red || c == ColorClass::robot_blue; }
+
+int root(std::vector<int>& p, int i) {
+  while (p[static_cast<std::size_t>(i)] != i) i = p[static_cast<std::size_t>(i)];
+  return i;
+}
+
+}  // namespace
+
+std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters& parameters,
+                                             const ColorSegmentation& segmentation,
+                                             const Eigen::Isometry3d& camera_to_robot,
+                                             const CameraInfo& info) {
+  std::vector<ImageObstacle> robots;
+  if (!segmentation.valid) return robots;
+  std::vector<int> parts;
+  for (std::size_t i = 0; i < segmentation.regions.size(); ++i) {
+    const ColorRegion& r = segmentation.regions[i];
+    if (isTeamColor(r.color) && r.pixel_count >= parameters.min_part_pixels)
+      parts.push_back(static_cast<int>(i));
+  }
+  // Group parts of one colour that lie close together: they belong to one robot.
+  std::vector<int> parent(parts.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t a = 0; a < parts.size(); ++a)
+    for (std::size_t b = a + 1; b < parts.size(); ++b) {
+      const ColorRegion& ra = segmentation.regions[static_cast<std::size_t>(parts[a])];
+      const ColorRegion& rb = segmentation.regions[static_cast<std::size_t>(parts[b])];
+      if (ra.color != rb.color) continue;
+      const int size =
+          std::max({boxOf(ra).height(), boxOf(ra).width(), boxOf(rb).height(), boxOf(rb).width()});
+      const int gap = std::max(parameters.min_group_gap_px,
+                               static_cast<int>(parameters.group_gap_factor * size));
+      if (boxOf(ra).expanded(gap).overlaps(boxOf(rb))) {
+        const int x = root(parent, static_cast<int>(a));
+        const int y = root(parent, static_cast<int>(b));
+        parent[static_cast<std::size_t>(std::max(x, y))] = std::min(x, y);
+      }
+    }
+
+  for (std::size_t g = 0; g < parts.size(); ++g) {
+    if (root(parent, static_cast<int>(g)) != static_cast<int>(g)) continue;
+    Box group = boxOf(segmentation.regions[static_cast<std::size_t>(parts[g])]);
+    int colored = 0;
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      if (root(parent, static_cast<int>(p)) != static_cast<int>(g)) continue;
+      const ColorRegion& r = segmentation.regions[static_cast<std::size_t>(parts[p])];
+      group.add(boxOf(r));
+      colored += r.pixel_count;
+    }
+    if (colored < parameters.min_group_pixels) continue;
+    // White body: robot-white regions whose centre lies in a window around and below the
+    // coloured parts. They confirm the robot and extend its box to the feet.
+    const int margin_x = group.width() / 2 + parameters.min_group_gap_px;
+    const Box window{group.x0 - margin_x, group.y0 - group.height(), group.x1 + margin_x,
+                     group.y1 + static_cast<int>(parameters.white_search_factor * group.height())};
+    Box robot = group;
+    int white = 0;
+    for (const ColorRegion& r : segmentation.regions) {
+      if (r.color != ColorClass::robot_white) continue;
+      const int cx = static_cast<int>(r.centroid_x_px);
+      const int cy = static_cast<int>(r.centroid_y_px);
+      if (cx < window.x0 || cx > window.x1 || cy < window.y0 || cy > window.y1) continue;
+      white += r.pixel_count;
+      robot.add(boxOf(r));
+    }
+    if (static_cast<double>(white) < parameters.min_white_ratio * colored) continue;
+
+    ImageObstacle obstacle;
+    obstacle.x_px = robot.x0;
+    obstacle.y_px = robot.y0;
+    obstacle.width_px = robot.width();
+    obstacle.height_px = robot.height();
+    obstacle.score = colored;
+    const double u = 0.5 * (robot.x0 + robot.x1);
+    obstacle.bearing_rad = bearingOfPixel(camera_to_robot, info, {u, 0.5 * (robot.y0 + robot.y1)});
+    const bool top_clipped = robot.y0 <= parameters.border_margin_px;
+    const bool bottom_clipped =
+        robot.y1 >= segmentation.height_px - 1 - parameters.border_margin_px;
+    std::optional<double> distance;
+    if (!top_clipped && !bottom_clipped) {
+      // Pixel centres: the object spans from the top edge of its top row to the bottom
+      // edge of its bottom row.
+      distance = distanceFromHeight(camera_to_robot, info, u, robot.y0 - 0.5, robot.y1 + 0.5,
+                                    parameters.robot_height_m);
+    } else if (!bottom_clipped) {
+      // Head cut off: the feet stand on the ground plane.
+      if (auto feet = imageToPlane(camera_to_robot, info, {u, robot.y1 + 0.5}, 0.0))
+        distance = feet->head<2>().norm();
+    } else if (!top_clipped) {
+      // Feet cut off: the top of the head is at the robot's known height.
+      if (auto head =
+              imageToPlane(camera_to_robot, info, {u, robot.y0 - 0.5}, parameters.robot_height_m))
+        distance = head->head<2>().norm();
+    }
+    if (!distance) {
+      const double f = info.fx_px > 0 ? info.fx_px : 1.0;
+      distance = f * parameters.robot_width_m / std::max(1, robot.width());
+    }
+    obstacle.distance_m = *distance;
+    robots.push_back(obstacle);
+  }
+  std::sort(robots.begin(), robots.end(), [](const ImageObstacle& a, const ImageObstacle& b) {
+    return a.distance_m < b.distance_m || (a.distance_m == b.distance_m && a.x_px < b.x_px);
+  });
+  return robots;
+}
+
+}  // namespace cuefusion

@@ -1,0 +1,46 @@
+#pragma once
+// Scheme VC's robot detector: groups red or blue part regions (head, shoulders, chest, arms)
+// that belong to one robot, checks them against white body pixels around them, and turns the
+// robot's image box into distance (known height against height in pixels) and bearing.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "Representations/Infrastructure/CameraInfo.h"
+#include "Representations/Perception/ColorSegmentation.h"
+#include "Representations/Perception/ImageObstacle.h"
+
+namespace cuefusion {
+
+/// Parameters of the VC robot detector.
+struct RobotColorDetectorParameters {
+  int min_part_pixels = 12;       ///< smaller red/blue regions are noise
+  double group_gap_factor = 1.5;  ///< parts join when closer than this x the larger part
+  int min_group_gap_px = 4;
+  int min_group_pixels = 30;         ///< coloured pixels of one robot
+  double white_search_factor = 2.5;  ///< body search below the parts, x the group height
+  double min_white_ratio = 0.5;      ///< white body pixels per coloured pixel
+  double robot_height_m = 0.58;
+  double robot_width_m = 0.30;  ///< used when the box is clipped at the top or bottom
+  int border_margin_px = 1;     ///< a box this close to the border counts as clipped
+  template <class V>
+  void visit(V& v) {
+    v("min_part_pixels", min_part_pixels);
+    v("group_gap_factor", group_gap_factor);
+    v("min_group_gap_px", min_group_gap_px);
+    v("min_group_pixels", min_group_pixels);
+    v("white_search_factor", white_search_factor);
+    v("min_white_ratio", min_white_ratio);
+    v("robot_height_m", robot_height_m);
+    v("robot_width_m", robot_width_m);
+    v("border_margin_px", border_margin_px);
+  }
+};
+
+/// Robots found in a segmentation (box, distance, bearing; score = coloured pixels).
+std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters& parameters,
+                                             const ColorSegmentation& segmentation,
+                                             const Eigen::Isometry3d& camera_to_robot,
+                                             const CameraInfo& info);
+
+}  // namespace cuefusion

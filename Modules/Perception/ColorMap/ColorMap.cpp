@@ -1,0 +1,48 @@
+#include "Modules/Perception/ColorMap/ColorMap.h"
+
+#include "Framework/ModuleRegistry.h"
+
+namespace cuefusion {
+
+void ColorMap::start(const ModuleContext& context) {
+  table_ = ColorTable::load(context.paths.learned(params.table_file));
+}
+
+void ColorMap::segment() {
+  work_ = ColorSegmentation{};
+  const cv::Mat& bgr = image->bgr;
+  if (bgr.empty() || bgr.type() != CV_8UC3 || bgr.cols != camera_info->width_px ||
+      bgr.rows != camera_info->height_px) {
+    ++bad_images_;
+    return;
+  }
+  // A fresh label buffer each cycle: last cycle's segmentation may still share the old one.
+  table_.classifyBgr(bgr, work_.labels);
+  ColorSegmenterParameters segmenter;
+  segmenter.min_region_pixels = params.min_region_pixels;
+  segmentLabels(segmenter, work_);
+  work_.valid = true;
+}
+
+void ColorMap::update(ColorSegmentation& out) {
+  segment();
+  fresh_ = true;
+  out = work_;
+}
+
+void ColorMap::update(ColorObstaclePercept& out) {
+  if (!fresh_) segment();  // the segmentation output is switched off: segment here
+  fresh_ = false;
+  if (!work_.valid) return;
+  if (!camera_matrix->valid) {
+    ++invalid_matrices_;
+    return;
+  }
+  out.obstacles =
+      detectColorRobots(params.detector, work_, camera_matrix->camera_to_robot, *camera_info);
+  out.image_processed = true;
+}
+
+CUEFUSION_MODULE(ColorMap, "Perception")
+
+}  // namespace cuefusion

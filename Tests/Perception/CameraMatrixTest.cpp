@@ -1,0 +1,140 @@
+// CameraMatrixProvider and the camera geometry it relies on, against hand-computed values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "Framework/Math/CameraGeometry.h"
+#include "Modules/Perception/CameraMatrixProvider/CameraMatrixProvider.h"
+
+namespace cuefusion {
+namespace {
+
+CameraMatrixProviderParameters untilted() {
+  CameraMatrixProviderParameters p;
+  p.camera_tilt_rad = 0.0;
+  return p;
+}
+
+CameraMatrix provide(const CameraMatrixProviderParameters& p, double yaw, double pitch) {
+  CameraMatrixProvider provider;
+  provider.setParameters(p);
+  JointAngles joints;
+  joints.head_yaw_rad = yaw;
+  joints.head_pitch_rad = pitch;
+  provider.joints.bind(joints);
+  CameraMatrix out;
+  provider.update(out);
+  return out;
+}
+
+TEST(CameraMatrixProvider, CameraSitsOnTheNeckLookingForwardAtZeroJoints) {
+  const CameraMatrix m = provide(untilted(), 0.0, 0.0);
+  ASSERT_TRUE(m.valid);
+  // 0.4265 m neck + 0.0679 m up, 0.0539 m forward.
+  EXPECT_NEAR(m.camera_to_robot.translation().x(), 0.0539, 1e-12);
+  EXPECT_NEAR(m.camera_to_robot.translation().y(), 0.0, 1e-12);
+  EXPECT_NEAR(m.camera_to_robot.translation().z(), 0.4944, 1e-12);
+  // Optical z is robot forward, optical x robot right, optical y robot down.
+  const Eigen::Matrix3d r = m.camera_to_robot.linear();
+  EXPECT_TRUE(r.col(2).isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));
+  EXPECT_TRUE(r.col(0).isApprox(Eigen::Vector3d(0, -1, 0), 1e-12));
+  EXPECT_TRUE(r.col(1).isApprox(Eigen::Vector3d(0, 0, -1), 1e-12));
+}
+
+TEST(CameraMatrixProvider, PitchRotatesTheCameraOffsetAboutTheNeck) {
+  const CameraMatrix m = provide(untilted(), 0.0, 0.3);
+  ASSERT_TRUE(m.valid);
+  // x = 0.0539 cos 0.3 + 0.0679 sin 0.3, z = 0.4265 - 0.0539 sin 0.3 + 0.0679 cos 0.3.
+  EXPECT_NEAR(m.camera_to_robot.translation().x(), 0.0715585, 1e-6);
+  EXPECT_NEAR(m.camera_to_robot.translation().z(), 0.4754388, 1e-6);
+  // Positive pitch looks down: the optical axis points forward and down by 0.3 rad.
+  const Eigen::Vector3d axis = m.camera_to_robot.linear().col(2);
+  EXPECT_NEAR(std::atan2(-axis.z(), axis.x()), 0.3, 1e-12);
+}
+
+TEST(CameraMatrixProvider, RejectsNanAndOutOfLimitJointsWithACounter) {
+  CameraMatrixProvider provider;
+  JointAngles joints;
+  provider.joints.bind(joints);
+  CameraMatrix out;
+  joints.head_pitch_rad = std::numeric_limits<double>::quiet_NaN();
+  provider.update(out);
+  EXPECT_FALSE(out.valid);
+  joints.head_pitch_rad = 0.1;
+  joints.head_yaw_rad = 3.0;
+  out = {};
+  provider.update(out);
+  EXPECT_FALSE(out.valid);
+  EXPECT_EQ(provider.rejectedTotal(), 2);
+  joints.head_yaw_rad = 0.2;
+  provider.update(out);
+  EXPECT_TRUE(out.valid);
+  EXPECT_EQ(provider.rejectedTotal(), 2);
+}
+
+TEST(CameraGeometry, OpticalAxisMeetsTheGroundWhereTheHandComputationSays) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const double pitch = 0.3;
+  const Eigen::Isometry3d t = provide(untilted(), 0.0, pitch).camera_to_robot;
+  // From (0.0715585, 0, 0.4754388) down at 0.3 rad: x = 0.0715585 + 0.4754388 / tan 0.3.
+  const double ground_x = 0.0715585 + 0.4754388 / std::tan(0.3);
+  const auto pixel = projectToImage(t, info, {ground_x, 0.0, 0.0});
+  ASSERT_TRUE(pixel.has_value());
+  EXPECT_NEAR(pixel->x(), 319.5, 1e-3);
+  EXPECT_NEAR(pixel->y(), 239.5, 1e-3);
+  const auto back = imageToPlane(t, info, {319.5, 239.5});
+  ASSERT_TRUE(back.has_value());
+  EXPECT_NEAR(back->x(), ground_x, 1e-5);
+  EXPECT_NEAR(back->y(), 0.0, 1e-9);
+  // The top row looks atan(239.5 / f) = 0.3205 rad up from the axis: above the horizon.
+  EXPECT_FALSE(imageToPlane(t, info, {319.5, 0.0}).has_value());
+}
+
+TEST(CameraGeometry, FocalLengthFollowsTheDiagonalFieldOfView) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  // Diagonal 800 px over 58 deg: f = 400 / tan 29 deg = 721.6 px.
+  EXPECT_NEAR(info.fx_px, 400.0 / std::tan(29.0 * M_PI / 180.0), 1e-9);
+  EXPECT_NEAR(info.horizontal_fov_rad, 2.0 * std::atan(0.8 * std::tan(29.0 * M_PI / 180.0)), 1e-9);
+}
+
+TEST(CameraGeometry, BearingOfAColumnIsItsAngleFromTheOpticalAxis) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const Eigen::Isometry3d t = provide(untilted(), 0.0, 0.0).camera_to_robot;
+  EXPECT_NEAR(bearingOfPixel(t, info, {319.5, 239.5}), 0.0, 1e-12);
+  // 100 px right of the centre the ray turns by theta = atan(100 / f); the bearing is that of
+  // its point 20 m out, seen from the robot origin 5.39 cm behind the camera.
+  const double theta = std::atan(100.0 / info.fx_px);
+  const double expected = std::atan2(20.0 * std::sin(theta), 0.0539 + 20.0 * std::cos(theta));
+  EXPECT_NEAR(bearingOfPixel(t, info, {419.5, 239.5}), -expected, 1e-12);
+  EXPECT_NEAR(bearingOfPixel(t, info, {219.5, 239.5}), expected, 1e-12);
+  // The head yaw adds to the bearing of the image centre exactly (the camera turns with it).
+  const Eigen::Isometry3d turned = provide(untilted(), 0.5, 0.2).camera_to_robot;
+  EXPECT_NEAR(bearingOfPixel(turned, info, {319.5, 239.5}), 0.5, 1e-12);
+}
+
+TEST(CameraGeometry, DistanceFromKnownHeightInvertsTheProjection) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const Eigen::Isometry3d t = provide(CameraMatrixProviderParameters{}, 0.3, 0.25).camera_to_robot;
+  for (const double d : {0.8, 1.5, 2.5, 4.0}) {
+    const Eigen::Vector2d ground = d * Eigen::Vector2d(std::cos(0.25), std::sin(0.25));
+    const auto top = projectToImage(t, info, {ground.x(), ground.y(), 0.58});
+    const auto bottom = projectToImage(t, info, {ground.x(), ground.y(), 0.0});
+    ASSERT_TRUE(top && bottom);
+    const auto distance =
+        distanceFromHeight(t, info, 0.5 * (top->x() + bottom->x()), top->y(), bottom->y(), 0.58);
+    ASSERT_TRUE(distance.has_value());
+    EXPECT_NEAR(*distance, d, 0.01 * d) << "at " << d << " m";
+  }
+  // Straight ahead at zero pitch the pinhole relation holds: span = f * H / depth.
+  const Eigen::Isometry3d level = provide(untilted(), 0.0, 0.0).camera_to_robot;
+  const double depth = 2.0 - 0.0539;
+  const double span = info.fy_px * 0.58 / depth;
+  const auto d = distanceFromHeight(level, info, 319.5, 239.5 - span / 2, 239.5 + span / 2, 0.58);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(*d, 2.0, 0.01);
+  EXPECT_FALSE(distanceFromHeight(level, info, 319.5, 100.0, 100.0, 0.58).has_value());
+}
+
+}  // namespace
+}  // namespace cuefusion

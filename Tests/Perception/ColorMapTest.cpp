@@ -1,0 +1,298 @@
+// Scheme VC: colour-table learning, segmentation, robot detection and degraded input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+
+#include "Framework/Error.h"
+#include "Framework/Math/CameraGeometry.h"
+#include "Modules/Perception/Color/ColorSegmenter.h"
+#include "Modules/Perception/Color/ColorTableLearner.h"
+#include "Modules/Perception/Color/RobotColorDetector.h"
+#include "Modules/Perception/ColorMap/ColorMap.h"
+
+namespace cuefusion {
+namespace {
+
+ColorClass classOfBgr(const ColorTable& table, cv::Vec3b bgr) {
+  cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2]));
+  cv::Mat labels;
+  table.classifyBgr(pixel, labels);
+  return static_cast<ColorClass>(labels.at<std::uint8_t>(0, 0));
+}
+
+/// Three vertical stripes of known colours with their classes, plus light noise.
+void stripes(cv::Mat& bgr, cv::Mat& classes) {
+  bgr.create(60, 90, CV_8UC3);
+  classes.create(60, 90, CV_8U);
+  const cv::Vec3b colours[] = {{40, 140, 50}, {30, 30, 200}, {230, 230, 230}};
+  const ColorClass labels[] = {ColorClass::field_green, ColorClass::robot_red,
+                               ColorClass::robot_white};
+  cv::RNG rng(7);
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 90; ++x) {
+      const int s = x / 30;
+      cv::Vec3b c = colours[s];
+      for (int k = 0; k < 3; ++k) c[k] = cv::saturate_cast<std::uint8_t>(c[k] + rng.uniform(-3, 4));
+      bgr.at<cv::Vec3b>(y, x) = c;
+      classes.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(labels[s]);
+    }
+}
+
+TEST(ColorTableLearner, KnownColoursGetTheirLabelsAndUnseenColoursStayUnknown) {
+  cv::Mat bgr, classes;
+  stripes(bgr, classes);
+  ColorTableLearner learner;
+  learner.addBgr(bgr, classes);
+  EXPECT_EQ(learner.samples(), 60 * 90);
+  ColorTableLearningParameters p;
+  p.smoothing_iterations = 0;
+  const ColorTable table = learner.learn(p);
+  EXPECT_EQ(classOfBgr(table, {40, 140, 50}), ColorClass::field_green);
+  EXPECT_EQ(classOfBgr(table, {30, 30, 200}), ColorClass::robot_red);
+  EXPECT_EQ(classOfBgr(table, {230, 230, 230}), ColorClass::robot_white);
+  EXPECT_EQ(classOfBgr(table, {200, 60, 20}), ColorClass::unknown);  // blue: never seen
+  const auto per_class = table.cellsPerClass();
+  EXPECT_GT(per_class[static_cast<std::size_t>(ColorClass::robot_red)], 0);
+  EXPECT_EQ(per_class[static_cast<std::size_t>(ColorClass::robot_blue)], 0);
+}
+
+TEST(ColorTableLearner, SmoothingFillsEmptyNeighbourCellsOnly) {
+  ColorTableLearner learner;
+  // One YUV cell learned as red, densely; its neighbours get nothing.
+  for (int i = 0; i < 10; ++i) learner.add(100, 100, 200, ColorClass::robot_red);
+  ColorTableLearningParameters p;
+  p.min_neighbours = 1;
+  p.smoothing_iterations = 0;
+  EXPECT_EQ(learner.learn(p).classify(104, 100, 200), ColorClass::unknown);
+  p.smoothing_iterations = 1;
+  const ColorTable smoothed = learner.learn(p);
+  EXPECT_EQ(smoothed.classify(104, 100, 200), ColorClass::robot_red);  // face neighbour
+  EXPECT_EQ(smoothed.classify(104, 104, 200), ColorClass::unknown);    // diagonal: 2 passes
+  EXPECT_EQ(smoothed.classify(120, 100, 200), ColorClass::unknown);
+}
+
+TEST(ColorTableLearner, AmbiguousAndRareCellsStayUnknown) {
+  ColorTableLearner learner;
+  for (int i = 0; i < 5; ++i) learner.add(50, 50, 50, ColorClass::robot_red);
+  for (int i = 0; i < 5; ++i) learner.add(50, 50, 50, ColorClass::background);
+  for (int i = 0; i < 2; ++i) learner.add(200, 50, 50, ColorClass::robot_blue);
+  learner.add(10, 10, 10, static_cast<ColorClass>(200));  // corrupt mask value: skipped
+  EXPECT_EQ(learner.skippedPixels(), 1);
+  ColorTableLearningParameters p;
+  p.min_count = 3;
+  p.smoothing_iterations = 3;
+  const ColorTable table = learner.learn(p);
+  EXPECT_EQ(table.classify(50, 50, 50), ColorClass::unknown);   // 50 % purity < 60 %
+  EXPECT_EQ(table.classify(200, 50, 50), ColorClass::unknown);  // 2 samples < 3
+  EXPECT_EQ(table.labelledCells(), 0);
+}
+
+TEST(ColorTable, SavesAndLoadsIdenticallyAndRejectsBadFiles) {
+  cv::Mat bgr, classes;
+  stripes(bgr, classes);
+  ColorTableLearner learner;
+  learner.addBgr(bgr, classes);
+  const ColorTable table = learner.learn({});
+  const auto dir = std::filesystem::temp_directory_path() / "cuefusion_color_table_test";
+  std::filesystem::create_directories(dir);
+  table.save(dir / "map.bin");
+  EXPECT_EQ(ColorTable::load(dir / "map.bin"), table);
+  {
+    std::ofstream out(dir / "bad.bin", std::ios::binary);
+    out << "cuefusion-color-map 1 6\n" << std::string(100, '\0');
+  }
+  try {
+    (void)ColorTable::load(dir / "bad.bin");
+    FAIL() << "a truncated map must not load";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.bin"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos);
+  }
+  EXPECT_THROW((void)ColorTable::load(dir / "missing.bin"), Error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ColorSegmenter, FindsRunsAndConnectedRegionsWithTheirBoxesAndCentroids) {
+  ColorSegmentation seg;
+  seg.labels = cv::Mat(20, 30, CV_8U, cv::Scalar(static_cast<int>(ColorClass::field_green)));
+  const auto red = static_cast<int>(ColorClass::robot_red);
+  const auto blue = static_cast<int>(ColorClass::robot_blue);
+  // An L of red: a 4x6 bar at rows 2-5, cols 2-7 and a 6x2 leg at rows 6-11, cols 2-3.
+  cv::rectangle(seg.labels, cv::Rect(2, 2, 6, 4), cv::Scalar(red), cv::FILLED);
+  cv::rectangle(seg.labels, cv::Rect(2, 6, 2, 6), cv::Scalar(red), cv::FILLED);
+  // A separate blue square touching the red bar only diagonally.
+  cv::rectangle(seg.labels, cv::Rect(8, 6, 5, 5), cv::Scalar(blue), cv::FILLED);
+  // A red speck below the minimum region size.
+  seg.labels.at<std::uint8_t>(18, 28) = static_cast<std::uint8_t>(red);
+  ColorSegmenterParameters p;
+  p.min_region_pixels = 4;
+  segmentLabels(p, seg);
+  ASSERT_EQ(seg.regions.size(), 2u);
+  const ColorRegion& l = seg.regions[0];
+  EXPECT_EQ(l.color, ColorClass::robot_red);
+  EXPECT_EQ(l.pixel_count, 24 + 12);
+  EXPECT_EQ(l.x_min_px, 2);
+  EXPECT_EQ(l.x_max_px, 7);
+  EXPECT_EQ(l.y_min_px, 2);
+  EXPECT_EQ(l.y_max_px, 11);
+  // Centroid: (24 * (4.5, 3.5) + 12 * (2.5, 8.5)) / 36.
+  EXPECT_NEAR(l.centroid_x_px, (24 * 4.5 + 12 * 2.5) / 36.0, 1e-12);
+  EXPECT_NEAR(l.centroid_y_px, (24 * 3.5 + 12 * 8.5) / 36.0, 1e-12);
+  const ColorRegion& b = seg.regions[1];
+  EXPECT_EQ(b.color, ColorClass::robot_blue);
+  EXPECT_EQ(b.pixel_count, 25);
+  EXPECT_NEAR(b.centroid_x_px, 10.0, 1e-12);
+  EXPECT_NEAR(b.centroid_y_px, 8.0, 1e-12);
+  // Runs: 4 + 6 red rows, 5 blue rows, 1 speck (field green is not segmented).
+  EXPECT_EQ(seg.runs.size(), 16u);
+  int dropped = 0;
+  for (const ColorRun& r : seg.runs) dropped += r.region < 0 ? 1 : 0;
+  EXPECT_EQ(dropped, 1);
+}
+
+/// Labels of a robot standing `distance` m straight ahead: white body and red parts.
+ColorSegmentation syntheticRobot(const Eigen::Isometry3d& t, const CameraInfo& info,
+                                 double distance, double bearing) {
+  ColorSegmentation seg;
+  seg.labels =
+      cv::Mat(info.height_px, info.width_px, CV_8U, cv::Scalar(int(ColorClass::field_green)));
+  const Eigen::Vector2d g = distance * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+  const Eigen::Vector2d side = 0.14 * Eigen::Vector2d(-std::sin(bearing), std::cos(bearing));
+  auto pixel = [&](double lateral, double z) {
+    const Eigen::Vector2d p = g + lateral / 0.14 * side;
+    return *projectToImage(t, info, {p.x(), p.y(), z});
+  };
+  const cv::Rect image_rect(0, 0, info.width_px, info.height_px);
+  const Eigen::Vector2d top_left = pixel(0.14, 0.58);
+  const Eigen::Vector2d bottom_right = pixel(-0.14, 0.0);
+  const cv::Point tl(static_cast<int>(std::lround(top_left.x())),
+                     static_cast<int>(std::lround(top_left.y())));
+  const cv::Point br(static_cast<int>(std::lround(bottom_right.x())) - 1,
+                     static_cast<int>(std::lround(bottom_right.y())) - 1);
+  cv::rectangle(seg.labels, cv::Rect(tl, br + cv::Point(1, 1)) & image_rect,
+                cv::Scalar(int(ColorClass::robot_white)), cv::FILLED);
+  // Head band and chest in red.
+  const int h = br.y - tl.y + 1;
+  const int w = br.x - tl.x + 1;
+  cv::rectangle(seg.labels, cv::Rect(tl.x + w / 3, tl.y + h / 20, w / 3, h / 12),
+                cv::Scalar(int(ColorClass::robot_red)), cv::FILLED);
+  cv::rectangle(seg.labels, cv::Rect(tl.x + w / 4, tl.y + h / 4, w / 2, h / 8),
+                cv::Scalar(int(ColorClass::robot_red)), cv::FILLED);
+  ColorSegmenterParameters p;
+  segmentLabels(p, seg);
+  seg.valid = true;
+  return seg;
+}
+
+TEST(RobotColorDetector, DistanceFromKnownHeightAndBearingFromImagePosition) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.1);
+  for (const auto& [d, b] : {std::pair{1.8, 0.0}, std::pair{2.5, 0.2}, std::pair{3.5, -0.25}}) {
+    const ColorSegmentation seg = syntheticRobot(t, info, d, b);
+    const auto robots = detectColorRobots({}, seg, t, info);
+    ASSERT_EQ(robots.size(), 1u) << "at " << d << " m";
+    // One pixel of rounding in the box height is about 1/span of the distance.
+    EXPECT_NEAR(robots[0].distance_m, d, 0.04 * d) << "at " << d << " m";
+    EXPECT_NEAR(robots[0].bearing_rad, b, 0.01) << "at " << d << " m";
+  }
+}
+
+TEST(RobotColorDetector, ClippedRobotsTakeTheirDistanceFromTheVisibleEnd) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  // Looking down: at 1.8 m the head is above the image, the feet are visible.
+  const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.3);
+  ColorSegmentation seg = syntheticRobot(t, info, 1.8, 0.0);
+  const auto robots = detectColorRobots({}, seg, t, info);
+  ASSERT_EQ(robots.size(), 1u);
+  EXPECT_EQ(robots[0].y_px, 0);
+  EXPECT_NEAR(robots[0].distance_m, 1.8, 0.03);
+}
+
+TEST(RobotColorDetector, ColouredPartsWithoutAWhiteBodyAreNoRobot) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.3);
+  ColorSegmentation seg;
+  seg.labels = cv::Mat(480, 640, CV_8U, cv::Scalar(int(ColorClass::field_green)));
+  cv::rectangle(seg.labels, cv::Rect(300, 200, 40, 30), cv::Scalar(int(ColorClass::robot_blue)),
+                cv::FILLED);
+  segmentLabels({}, seg);
+  seg.valid = true;
+  EXPECT_TRUE(detectColorRobots({}, seg, t, info).empty());
+}
+
+class ColorMapModuleTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cv::Mat bgr, classes;
+    stripes(bgr, classes);
+    ColorTableLearner learner;
+    learner.addBgr(bgr, classes);
+    module.setTable(learner.learn({}));
+    info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+    matrix.camera_to_robot = cameraToRobot(HeadKinematics{}, 0.0, 0.3);
+    matrix.valid = true;
+    module.image.bind(image);
+    module.camera_info.bind(info);
+    module.camera_matrix.bind(matrix);
+  }
+  void run() {
+    seg = {};
+    percept = {};
+    module.update(seg);
+    module.update(percept);
+  }
+  ColorMap module;
+  CameraImage image;
+  CameraInfo info;
+  CameraMatrix matrix;
+  ColorSegmentation seg;
+  ColorObstaclePercept percept;
+};
+
+TEST_F(ColorMapModuleTest, DegradedInputGivesAValidEmptyPerceptAndACounter) {
+  run();  // no image at all
+  EXPECT_FALSE(seg.valid);
+  EXPECT_FALSE(percept.image_processed);
+  EXPECT_TRUE(percept.obstacles.empty());
+  image.bgr = cv::Mat(240, 320, CV_8UC3, cv::Scalar(40, 140, 50));  // wrong size
+  run();
+  EXPECT_FALSE(seg.valid);
+  EXPECT_TRUE(percept.obstacles.empty());
+  image.bgr = cv::Mat(480, 640, CV_8U, cv::Scalar(0));  // wrong type
+  run();
+  EXPECT_EQ(module.badImages(), 3);
+  image.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar(40, 140, 50));
+  matrix.valid = false;
+  run();
+  EXPECT_TRUE(seg.valid);
+  EXPECT_FALSE(percept.image_processed);
+  EXPECT_EQ(module.invalidCameraMatrices(), 1);
+  EXPECT_EQ(module.badImages(), 3);
+}
+
+TEST_F(ColorMapModuleTest, SegmentsAndDetectsARobotOfKnownColours) {
+  // A white robot body with a red chest on green, in the learned colours.
+  image.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar(40, 140, 50));
+  cv::rectangle(image.bgr, cv::Rect(300, 150, 60, 180), cv::Scalar(230, 230, 230), cv::FILLED);
+  cv::rectangle(image.bgr, cv::Rect(310, 190, 40, 25), cv::Scalar(30, 30, 200), cv::FILLED);
+  run();
+  ASSERT_TRUE(seg.valid);
+  EXPECT_EQ(seg.labels.at<std::uint8_t>(200, 320),
+            static_cast<std::uint8_t>(ColorClass::robot_red));
+  ASSERT_TRUE(percept.image_processed);
+  ASSERT_EQ(percept.obstacles.size(), 1u);
+  const ImageObstacle& o = percept.obstacles[0];
+  EXPECT_EQ(o.x_px, 300);
+  EXPECT_EQ(o.y_px, 150);
+  EXPECT_EQ(o.width_px, 60);
+  EXPECT_EQ(o.height_px, 180);
+  EXPECT_EQ(o.score, 40 * 25);
+  const auto expected = distanceFromHeight(matrix.camera_to_robot, info, 329.5, 149.5, 329.5, 0.58);
+  ASSERT_TRUE(expected.has_value());
+  EXPECT_NEAR(o.distance_m, *expected, 1e-9);
+}
+
+}  // namespace
+}  // namespace cuefusion
