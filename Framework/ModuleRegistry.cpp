@@ -7,8 +7,8 @@ namespace cuefusion {
 namespace {
 // Head of the registration list. Constant-initialised, written only during static
 // initialisation by ModuleRegistration's constructor.
-const ModuleRegistration* registrationListHead =
-    nullptr;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-non-const-global-variables)
+const ModuleRegistration* registrationListHead = nullptr;
 }  // namespace
 
 ModuleRegistration::ModuleRegistration(std::string_view name_, std::string_view area_,

@@ -1,7 +1,6 @@
 #include "Framework/ProviderSelection.h"
 
 #include <filesystem>
-#include <ranges>
 
 #include "Framework/Error.h"
 #include "Framework/Parameters.h"
@@ -55,8 +54,9 @@ ProviderSelection loadProviderSelection(const ConfigPaths& paths) {
   ProviderSelection selection;
   if (!paths.scenario.empty() && !std::filesystem::is_directory(paths.scenarioDir()))
     throw ConfigError(paths.scenarioDir().string(), 0, "", "no such scenario");
-  auto dirs = paths.searchPath();
-  for (const auto& dir : std::views::reverse(dirs)) {
+  const auto dirs = paths.searchPath();
+  for (auto it = dirs.rbegin(); it != dirs.rend(); ++it) {
+    const auto& dir = *it;
     const auto file = dir / "modules.yaml";
     if (std::filesystem::exists(file)) mergeProviderFile(file.string(), selection);
   }

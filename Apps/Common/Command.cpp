@@ -6,8 +6,8 @@ namespace cuefusion::app {
 
 namespace {
 // Constant-initialised head of the registration list, written only during static init.
-const CommandRegistration* commandListHead =
-    nullptr;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-non-const-global-variables)
+const CommandRegistration* commandListHead = nullptr;
 }  // namespace
 
 CommandRegistration::CommandRegistration(std::string_view name_, std::string_view summary_,

@@ -10,8 +10,8 @@
 namespace cuefusion::app {
 
 namespace {
-const ScenarioValidator* validatorListHead =
-    nullptr;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+// NOLINTNEXTLINE(cppcoreguidelines-avoid-non-const-global-variables)
+const ScenarioValidator* validatorListHead = nullptr;
 
 /// Files in a config directory that are not module parameter files.
 bool isModuleParameterFile(const std::filesystem::path& file) {
