@@ -1,0 +1,9 @@
+# Scheme VM. The extractor's parameters (sigma option, K, MSER delta, ...) and the learned
+# match threshold come from the database, so a database always runs as it was built.
+database: mser_sift_database.bin
+match_threshold: 0          # 0: the threshold learned with the database (paper: 5)
+obstacle_height_m: 0.58
+grouping:
+  link_px: 16.0
+  link_factor: 1.5
+  extent_factor: 1.0

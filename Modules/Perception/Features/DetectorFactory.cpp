@@ -1,0 +1,25 @@
+#include "Modules/Perception/Features/DetectorFactory.h"
+
+namespace cuefusion::features {
+
+void runDetector(FeatureObstacleDetector* detector, const CameraImage& image,
+                 const CameraInfo& info, const CameraMatrix& camera, int threshold_override,
+                 double obstacle_height_m, FeatureObstaclePercept& out,
+                 DetectorCounters& counters) {
+  ++counters.frames;
+  if (!detector || detector->database().empty()) {
+    ++counters.missing_model;
+    return;
+  }
+  const cv::Mat grey = usableGrey(image, info, counters);
+  if (grey.empty()) return;
+  const FeatureDetection detection = detector->detect(grey, threshold_override);
+  ++counters.processed;
+  out.image_processed = true;
+  out.features = detection.features.size();
+  out.obstacle_matches = detection.obstacleMatches();
+  addObstacles(detection.groups, detection.threshold, detector->database().calibration, camera,
+               info, obstacle_height_m, out, counters);
+}
+
+}  // namespace cuefusion::features
