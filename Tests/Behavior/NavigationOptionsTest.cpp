@@ -1,0 +1,142 @@
+// SafeNavigateTo, HeadScan and the BehaviorControl module on constructed inputs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "Behavior/BehaviorControl/BehaviorControl.h"
+
+namespace cuefusion {
+namespace {
+
+/// BehaviorControl bound to inputs the test owns; one cycle per run().
+struct Harness {
+  BehaviorControl behavior;
+  FrameInfo frame;
+  RobotPose pose;
+  TrackedObstacles tracked;
+  MotionRequest motion;
+  HeadRequest head;
+  ActivationGraph graph;
+  BehaviorStatus status;
+
+  explicit Harness(std::vector<Waypoint> waypoints) {
+    behavior.frame.bind(frame);
+    behavior.pose.bind(pose);
+    behavior.obstacles.bind(tracked);
+    BehaviorControlParameters p;
+    p.navigate.waypoints = std::move(waypoints);
+    behavior.setParameters(p);
+    pose.valid = true;
+  }
+  void run() {
+    behavior.update(motion);
+    behavior.update(head);
+    behavior.update(graph);
+    behavior.update(status);
+    frame.time_s += frame.cycle_time_s;
+    ++frame.cycle;
+  }
+  [[nodiscard]] std::string stateOf(const std::string& option) const {
+    for (const auto& o : graph.options)
+      if (o.option == option) return o.state;
+    return "";
+  }
+};
+
+TEST(SafeNavigateTo, WalksToEachWaypointInTurnAndStandsAtTheEnd) {
+  Harness h({{1.0, 0.0}, {1.0, 2.0}});
+  h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "walk");
+  EXPECT_EQ(h.motion.mode, MotionRequest::Mode::walk_to_target);
+  EXPECT_EQ(h.motion.target_field.translation_m, Eigen::Vector2d(1.0, 0.0));
+  EXPECT_EQ(h.status.waypoint_index, 0);
+  EXPECT_EQ(h.status.waypoint_count, 2);
+
+  h.pose.pose.translation_m = {0.9, 0.05};  // within the 0.15 m tolerance
+  h.run();
+  EXPECT_EQ(h.status.waypoint_index, 1);
+  EXPECT_EQ(h.motion.target_field.translation_m, Eigen::Vector2d(1.0, 2.0));
+  EXPECT_NEAR(h.motion.target_field.rotation_rad, std::atan2(1.95, 0.1), 1e-12);
+
+  h.pose.pose.translation_m = {1.0, 1.5};  // not yet
+  h.run();
+  EXPECT_FALSE(h.status.finished);
+  h.pose.pose.translation_m = {1.05, 1.9};
+  h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "finished");
+  EXPECT_TRUE(h.status.finished);
+  EXPECT_EQ(h.motion.mode, MotionRequest::Mode::stand);
+  h.pose.pose.translation_m = {0.0, 0.0};  // pushed away: stays finished
+  h.run();
+  EXPECT_EQ(h.motion.mode, MotionRequest::Mode::stand);
+}
+
+TEST(SafeNavigateTo, StandsWhileThePoseIsUnknown) {
+  Harness h({{1.0, 0.0}});
+  h.pose.valid = false;
+  h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "wait_for_pose");
+  EXPECT_EQ(h.motion.mode, MotionRequest::Mode::stand);
+  h.pose.valid = true;
+  h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "walk");
+}
+
+TEST(SafeNavigateTo, NoWaypointsMeansFinishedStanding) {
+  Harness h({});
+  h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "finished");
+  EXPECT_EQ(h.motion.mode, MotionRequest::Mode::stand);
+}
+
+TEST(HeadScan, SweepsAcrossTheWalkingDirectionWithinLimits) {
+  Harness h({{2.0, 2.0}});  // 45 degrees left
+  double low = 10, high = -10;
+  for (int i = 0; i < 120; ++i) {  // 4 s: more than one period
+    h.run();
+    EXPECT_EQ(h.stateOf("HeadScan"), "sweep");
+    low = std::min(low, h.head.yaw_rad);
+    high = std::max(high, h.head.yaw_rad);
+  }
+  const auto& p = h.behavior.parameters().head_scan;
+  const double walking = std::numbers::pi / 4;
+  EXPECT_NEAR(low, walking - p.sweep_amplitude_rad, 0.02);
+  EXPECT_NEAR(high, p.max_yaw_rad, 1e-12);  // clipped at the limit
+  EXPECT_DOUBLE_EQ(h.head.pitch_rad, p.pitch_rad);
+}
+
+TEST(HeadScan, LooksAtTheSideOfANearObstacleWithHysteresis) {
+  Harness h({{3.0, 0.0}});
+  TrackedObstacle o;
+  o.id = 1;
+  o.position_m = {1.0, 0.5};  // bearing 0.46 rad, path at 0
+  h.tracked.obstacles = {o};
+  h.run();
+  EXPECT_EQ(h.stateOf("HeadScan"), "look_at_obstacle");
+  const double bearing = std::atan2(0.5, 1.0);
+  EXPECT_NEAR(h.head.yaw_rad, bearing - h.behavior.parameters().head_scan.side_offset_rad, 1e-12);
+  // Between near and release distance: keeps looking.
+  h.tracked.obstacles[0].position_m = {1.3, 0.0};
+  for (int i = 0; i < 30; ++i) h.run();
+  EXPECT_EQ(h.stateOf("HeadScan"), "look_at_obstacle");
+  h.tracked.obstacles[0].position_m = {1.6, 0.0};
+  h.run();
+  EXPECT_EQ(h.stateOf("HeadScan"), "sweep");
+}
+
+TEST(BehaviorControl, RecordsTheOptionGraphEachCycle) {
+  Harness h({{3.0, 0.0}});
+  h.run();
+  ASSERT_EQ(h.graph.options.size(), 3u);
+  EXPECT_EQ(h.graph.options[0].option, "Navigate");
+  EXPECT_EQ(h.graph.options[0].depth, 0);
+  EXPECT_EQ(h.graph.options[1].option, "SafeNavigateTo");
+  EXPECT_EQ(h.graph.options[1].state, "walk");
+  EXPECT_EQ(h.graph.options[2].option, "HeadScan");
+  EXPECT_EQ(h.graph.options[2].depth, 1);
+  for (int i = 0; i < 30; ++i) h.run();
+  EXPECT_NEAR(h.graph.options[2].option_time_s, 30 * h.frame.cycle_time_s, 1e-9);
+}
+
+}  // namespace
+}  // namespace cuefusion
