@@ -9,14 +9,16 @@ namespace cuefusion {
 /// One obstacle tracked by a Kalman filter, in robot coordinates.
 struct TrackedObstacle {
   int id = 0;
-  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();     ///< x forward, y left
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< x forward, y left
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
   Eigen::Matrix2d position_covariance = Eigen::Matrix2d::Identity();
   double distance_m = 0.0;
   double bearing_rad = 0.0;
   double last_seen_s = 0.0;
   int updates = 0;
-  unsigned schemes = 0;  ///< bit mask of ObstacleScheme seen in the last update
+  unsigned schemes = 0;               ///< bit mask of ObstacleScheme seen in the last update
+  double distance_std_m = 0.0;        ///< radial std of the position estimate
+  bool temporally_corrected = false;  ///< last update's distance came from Eq. 4
 };
 
 /// Bits of TrackedObstacle::schemes.
@@ -25,6 +27,9 @@ enum ObstacleScheme : unsigned { scheme_us = 1U, scheme_vc = 2U, scheme_vm = 4U 
 /// The obstacle model's tracks (kept across cycles by its provider).
 struct TrackedObstacles {
   std::vector<TrackedObstacle> obstacles;
+  int dropped_measurements = 0;  ///< bad measurements (NaN, negative distance) this cycle
+  long dropped_total = 0;        ///< ... since start-up
+  int temporal_corrections = 0;  ///< distances corrected by Eq. 4 this cycle
 };
 
 CUEFUSION_PERSISTENT_REPRESENTATION(TrackedObstacles);

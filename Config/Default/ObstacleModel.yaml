@@ -1,0 +1,24 @@
+# ObstacleModel: fusion of US, VC and VM into Kalman tracks (docs/fusion.md).
+error_models_file: error_models.yaml
+stale_time_s: 1.0
+max_tracks: 16
+min_updates: 2
+acceleration_std_mps2: 0.5
+odometry_noise_fraction: 0.05
+initial_velocity_std_mps: 0.3
+max_speed_mps: 1.0
+grouping_gate: 2.0
+association_gate: 9.21
+abs_error_to_std: 1.2533
+robot_velocity_inflation_s: 0.1
+obstacle_velocity_inflation_s: 0.1
+sonar_cone_half_width_rad: 0.5236
+sonar_both_half_width_rad: 0.9599
+max_distance_m: 8.0
+temporal_cues: true
+temporal_history_s: 3.0
+temporal_min_baseline_m: 0.1
+temporal_min_parallax_rad: 0.01
+velocity_bootstrap_min_dt_s: 0.5
+assumed_velocity_std_mps: 0.02
+fusion_weight_exponent: 2.0

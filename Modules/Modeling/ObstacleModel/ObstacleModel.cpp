@@ -1,0 +1,270 @@
+#include "Modules/Modeling/ObstacleModel/ObstacleModel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "Framework/Math/Pose2DMath.h"
+#include "Framework/ModuleRegistry.h"
+
+namespace cuefusion {
+
+void ObstacleModel::start(const ModuleContext& context) {
+  if (params.error_models_file.empty()) {
+    models_ = SchemeErrorModels::paperDefaults();
+    return;
+  }
+  const auto path = context.paths.learned(params.error_models_file);
+  if (!std::filesystem::exists(path))
+    throw ConfigError(path.string(), 0, "",
+                      "learned error models not found (run `cuefusion learn error-models`)");
+  models_ = loadErrorModels(path.string());
+}
+
+void ObstacleModel::addMeasurement(Scheme scheme, double distance_m, double bearing_rad,
+                                   bool bearing_known, double cone_half_width_rad, int& dropped) {
+  if (!std::isfinite(distance_m) || !std::isfinite(bearing_rad) || distance_m <= 0.0 ||
+      distance_m > params.max_distance_m) {
+    ++dropped;
+    return;
+  }
+  const SchemeErrorModel& model = models_[scheme];
+  SchemeMeasurement m;
+  m.scheme = scheme;
+  m.distance_m = distance_m - model.distance.offset;  // remove the learned bias
+  m.bearing_rad = bearing_rad;
+  m.bearing_known = bearing_known && model.bearing.has_value();
+  m.cone_half_width_rad = cone_half_width_rad;
+  m.distance_error_m = model.distance.predict(distance_m, bearing_rad);
+  if (m.bearing_known) {
+    m.bearing_rad = normalizeAngle(bearing_rad - model.bearing->offset);
+    m.bearing_error_rad = model.bearing->predict(distance_m, bearing_rad);
+  } else {
+    m.bearing_error_rad = cone_half_width_rad / std::sqrt(3.0);
+  }
+  if (m.distance_m <= 0.0) m.distance_m = 1e-3;
+  measurements_.push_back(m);
+}
+
+void ObstacleModel::collectMeasurements(int& dropped) {
+  measurements_.clear();
+  if (sonar->valid) {
+    const double half = sonar->side == SonarObstaclePercept::Side::both
+                            ? params.sonar_both_half_width_rad
+                            : params.sonar_cone_half_width_rad;
+    addMeasurement(Scheme::us, sonar->distance_m, sonar->bearing_rad, false, half, dropped);
+  }
+  for (const auto& o : color->obstacles)
+    addMeasurement(Scheme::vc, o.distance_m, o.bearing_rad, true, 0.0, dropped);
+  for (const auto& o : features->obstacles)
+    addMeasurement(Scheme::vm, o.distance_m, o.bearing_rad, true, 0.0, dropped);
+}
+
+Eigen::Matrix2d ObstacleModel::measurementCovariance(const FusedMeasurement& m, double radial_std,
+                                                     double obstacle_speed_mps) const {
+  // Figure 3(a): the Gaussian's axes from (d, alpha), widened by both velocities (motion
+  // during the exposure and latency blurs where the obstacle is).
+  const double inflation = params.robot_velocity_inflation_s * robot_speed_mps_ +
+                           params.obstacle_velocity_inflation_s * obstacle_speed_mps;
+  const double tangential = params.abs_error_to_std * m.bearing_error_rad * m.distance_m;
+  return polarCovariance(m.bearing_rad, radial_std + inflation, tangential + inflation);
+}
+
+ObstacleModel::CueVelocity ObstacleModel::cueVelocity(const Track& track) const {
+  CueVelocity cue;
+  cue.std_mps = params.assumed_velocity_std_mps;
+  if (track.fixes.size() < 3) return cue;
+  const double span = track.fixes.back().time_s - track.fixes.front().time_s;
+  if (span < params.velocity_bootstrap_min_dt_s) return cue;
+  // Weighted least-squares line through the fixes: its slope is the velocity (odometry frame).
+  double w_sum = 0.0;
+  double t_mean = 0.0;
+  Eigen::Vector2d p_mean = Eigen::Vector2d::Zero();
+  for (const auto& f : track.fixes) {
+    const double w = 1.0 / std::max(f.var_m2, 1e-8);
+    w_sum += w;
+    t_mean += w * f.time_s;
+    p_mean += w * f.position_m;
+  }
+  t_mean /= w_sum;
+  p_mean /= w_sum;
+  double stt = 0.0;
+  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
+  for (const auto& f : track.fixes) {
+    const double w = 1.0 / std::max(f.var_m2, 1e-8);
+    stt += w * (f.time_s - t_mean) * (f.time_s - t_mean);
+    stp += w * (f.time_s - t_mean) * (f.position_m - p_mean);
+  }
+  if (!(stt > 0.0)) return cue;
+  const double std = std::sqrt(1.0 / stt);
+  // Keep the assumption until the fixes say more than it does.
+  if (!(std < params.assumed_velocity_std_mps)) return cue;
+  cue.velocity_mps = Eigen::Rotation2Dd(-odometry->pose.rotation_rad) * (stp / stt);
+  if (cue.velocity_mps.norm() > params.max_speed_mps)
+    cue.velocity_mps *= params.max_speed_mps / cue.velocity_mps.norm();
+  cue.std_mps = std;
+  cue.estimated = true;
+  return cue;
+}
+
+double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double radial_std) {
+  track.corrected = false;
+  if (!params.temporal_cues || !m.bearing_known || track.bearings.empty()) return radial_std;
+  const BearingObservation current{odometry->pose, m.vision_bearing_rad, frame->time_s};
+  const TriangulationLimits limits{params.temporal_min_baseline_m, params.temporal_min_parallax_rad,
+                                   params.max_distance_m};
+  const double bearing_std = params.abs_error_to_std * m.bearing_error_rad;
+  const CueVelocity velocity = cueVelocity(track);
+  double best_std = std::numeric_limits<double>::infinity();
+  Triangulation best;
+  for (const auto& previous : track.bearings) {
+    const double dt = frame->time_s - previous.time_s;
+    const Eigen::Vector2d motion = velocity.velocity_mps * dt;
+    const Triangulation t = triangulate(previous, current, motion, limits);
+    if (!t.valid()) continue;
+    const double std =
+        triangulationDistanceStd(previous, current, motion, bearing_std, velocity.std_mps * dt,
+                                 params.odometry_noise_fraction * t.baseline_m);
+    if (std < best_std) {
+      best_std = std;
+      best = t;
+    }
+  }
+  // Degenerate geometry: keep the measured distance. Otherwise combine both distances by
+  // inverse variance (single-pair triangulation is noisy with coarse bearings; the Kalman
+  // filter then averages the per-frame corrections, whose errors are largely independent).
+  if (!best.valid()) return radial_std;
+  // Informative triangulations are the fixes the velocity is bootstrapped from.
+  if (best_std < radial_std)
+    track.fixes.push_back(
+        {transformPoint(odometry->pose, best.position_m), frame->time_s, best_std * best_std});
+  const double wm = 1.0 / (radial_std * radial_std);
+  const double wt = 1.0 / (best_std * best_std);
+  m.distance_m = (wm * m.distance_m + wt * best.distance_m) / (wm + wt);
+  track.corrected = wt > wm;
+  ++temporal_corrections_;
+  return std::sqrt(1.0 / (wm + wt));
+}
+
+void ObstacleModel::bootstrapVelocity(Track& track) {
+  while (!track.fixes.empty() &&
+         frame->time_s - track.fixes.front().time_s > params.temporal_history_s)
+    track.fixes.pop_front();
+  // The corrected positions measure the obstacle's velocity; feed it to the filter once per
+  // bootstrap interval (the fixes overlap, so more often would count them twice).
+  if (frame->time_s - track.last_bootstrap_s < params.velocity_bootstrap_min_dt_s) return;
+  const CueVelocity cue = cueVelocity(track);
+  if (!cue.estimated) return;
+  track.filter.updateVelocity(cue.velocity_mps,
+                              Eigen::Matrix2d::Identity() * cue.std_mps * cue.std_mps);
+  track.filter.clampSpeed(params.max_speed_mps);
+  track.last_bootstrap_s = frame->time_s;
+}
+
+void ObstacleModel::update(TrackedObstacles& out) {
+  const double now = frame->time_s;
+  const double dt = last_time_s_ ? std::max(0.0, now - *last_time_s_) : 0.0;
+  const Pose2D delta = last_odometry_ ? relative(*last_odometry_, odometry->pose) : Pose2D{};
+  robot_speed_mps_ = dt > 0.0 ? delta.translation_m.norm() / dt : 0.0;
+  last_time_s_ = now;
+  last_odometry_ = odometry->pose;
+  temporal_corrections_ = 0;
+
+  // 1. Predict every track into this frame; drop stale ones.
+  const ObstacleProcessNoise noise{params.acceleration_std_mps2, params.odometry_noise_fraction,
+                                   params.odometry_noise_fraction};
+  for (auto& track : tracks_) {
+    track.filter.predict(delta, dt, noise);
+    track.corrected = false;
+    track.filter.clampSpeed(params.max_speed_mps);
+    while (!track.bearings.empty() &&
+           now - track.bearings.front().time_s > params.temporal_history_s)
+      track.bearings.pop_front();
+  }
+  std::erase_if(tracks_, [&](const Track& t) { return now - t.last_seen_s > params.stale_time_s; });
+
+  // 2. This frame's measurements, grouped and fused (Eq. 3).
+  int dropped = 0;
+  collectMeasurements(dropped);
+  const GroupingOptions grouping{params.grouping_gate};
+  std::vector<FusedMeasurement> fused;
+  for (const auto& group : groupMeasurements(measurements_, grouping))
+    fused.push_back(fuseGroup(measurements_, group, params.fusion_weight_exponent));
+
+  // 3. Associate groups with tracks by Mahalanobis distance, closest first.
+  std::vector<std::tuple<double, std::size_t, std::size_t>> candidates;
+  for (std::size_t g = 0; g < fused.size(); ++g) {
+    const Eigen::Matrix2d r =
+        measurementCovariance(fused[g], params.abs_error_to_std * fused[g].distance_error_m, 0.0);
+    for (std::size_t t = 0; t < tracks_.size(); ++t) {
+      const double d2 = tracks_[t].filter.mahalanobisSquared(fused[g].position(), r);
+      if (d2 <= params.association_gate) candidates.emplace_back(d2, g, t);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<int> track_of(fused.size(), -1);
+  std::vector<bool> track_used(tracks_.size(), false);
+  for (const auto& [d2, g, t] : candidates) {
+    if (track_of[g] >= 0 || track_used[t]) continue;
+    track_of[g] = static_cast<int>(t);
+    track_used[t] = true;
+  }
+
+  // 4. Update associated tracks (with temporal cues), start new ones for the rest.
+  for (std::size_t g = 0; g < fused.size(); ++g) {
+    FusedMeasurement m = fused[g];
+    double radial_std = params.abs_error_to_std * m.distance_error_m;
+    if (track_of[g] >= 0) {
+      Track& track = tracks_[static_cast<std::size_t>(track_of[g])];
+      radial_std = applyTemporalCue(track, m, radial_std);
+      bootstrapVelocity(track);
+      const double speed = track.filter.velocity().norm();
+      track.filter.updatePosition(m.position(), measurementCovariance(m, radial_std, speed));
+      track.filter.clampSpeed(params.max_speed_mps);
+      track.last_seen_s = now;
+      ++track.updates;
+      track.schemes = m.schemes;
+      track.distance_std_m = radial_std;
+      if (m.bearing_known) track.bearings.push_back({odometry->pose, m.vision_bearing_rad, now});
+    } else if (static_cast<int>(tracks_.size()) < params.max_tracks) {
+      Track track;
+      track.id = next_id_++;
+      track.filter = ObstacleKalmanFilter(m.position(), measurementCovariance(m, radial_std, 0.0),
+                                          params.initial_velocity_std_mps);
+      track.last_seen_s = now;
+      track.updates = 1;
+      track.schemes = m.schemes;
+      track.distance_std_m = radial_std;
+      if (m.bearing_known) track.bearings.push_back({odometry->pose, m.vision_bearing_rad, now});
+      tracks_.push_back(std::move(track));
+    }
+  }
+
+  // 5. Report.
+  out.obstacles.clear();
+  for (const auto& track : tracks_) {
+    if (track.updates < params.min_updates) continue;
+    TrackedObstacle o;
+    o.id = track.id;
+    o.position_m = track.filter.position();
+    o.velocity_mps = track.filter.velocity();
+    o.position_covariance = track.filter.positionCovariance();
+    o.distance_m = o.position_m.norm();
+    o.bearing_rad = std::atan2(o.position_m.y(), o.position_m.x());
+    o.last_seen_s = track.last_seen_s;
+    o.updates = track.updates;
+    o.schemes = track.schemes;
+    const Eigen::Vector2d radial = o.position_m.normalized();
+    o.distance_std_m = std::sqrt(radial.dot(o.position_covariance * radial));
+    o.temporally_corrected = track.corrected;
+    out.obstacles.push_back(o);
+  }
+  out.dropped_measurements = dropped;
+  out.dropped_total += dropped;
+  out.temporal_corrections = temporal_corrections_;
+}
+
+CUEFUSION_MODULE(ObstacleModel, "Modeling")
+
+}  // namespace cuefusion

@@ -1,0 +1,198 @@
+// ObstacleModel on constructed inputs: fusion with a scheme missing, stale-track removal, bad
+// measurements counted, grouping of agreeing schemes, temporal correction of distances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "Framework/Math/Pose2DMath.h"
+#include "Modules/Modeling/ObstacleModel/ObstacleModel.h"
+
+namespace cuefusion {
+namespace {
+
+/// Binds an ObstacleModel to inputs the test sets per cycle.
+class Harness {
+ public:
+  Harness() {
+    model.setErrorModels(SchemeErrorModels::paperDefaults());
+    model.frame.bind(frame);
+    model.odometry.bind(odometry);
+    model.sonar.bind(sonar);
+    model.color.bind(color);
+    model.features.bind(features);
+  }
+  void cycle() {
+    model.update(out);
+    ++frame.cycle;
+    frame.time_s += frame.cycle_time_s;
+    sonar = {};
+    color = {};
+    features = {};
+  }
+  static ImageObstacle seen(double distance_m, double bearing_rad) {
+    ImageObstacle o;
+    o.distance_m = distance_m;
+    o.bearing_rad = bearing_rad;
+    return o;
+  }
+  ObstacleModel model;
+  FrameInfo frame;
+  OdometryData odometry;
+  SonarObstaclePercept sonar;
+  ColorObstaclePercept color;
+  FeatureObstaclePercept features;
+  TrackedObstacles out;
+};
+
+TEST(ObstacleModel, AgreeingSchemesMakeOneTrack) {
+  Harness h;
+  for (int i = 0; i < 5; ++i) {
+    h.sonar.valid = true;
+    h.sonar.distance_m = 1.0;
+    h.sonar.side = SonarObstaclePercept::Side::left;
+    h.sonar.bearing_rad = 0.4363;
+    h.color.obstacles.push_back(Harness::seen(1.1, 0.3));
+    h.features.obstacles.push_back(Harness::seen(1.6, 0.31));
+    h.cycle();
+  }
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  const auto& o = h.out.obstacles[0];
+  EXPECT_EQ(o.schemes, scheme_us | scheme_vc | scheme_vm);
+  // Sonar is by far the most certain distance (6.5 cm against 17.5 and 87.4).
+  EXPECT_NEAR(o.distance_m, 1.0, 0.06);
+  EXPECT_NEAR(o.bearing_rad, 0.31, 0.02);  // VM carries the bearing
+}
+
+TEST(ObstacleModel, CameraStopsSonarStillSeesTheObstacle) {
+  Harness h;
+  for (int i = 0; i < 60; ++i) {
+    h.sonar.valid = true;
+    h.sonar.distance_m = 0.8;
+    h.sonar.side = SonarObstaclePercept::Side::right;
+    h.sonar.bearing_rad = -0.4363;
+    if (i < 10) h.color.obstacles.push_back(Harness::seen(0.85, -0.2));
+    h.cycle();  // after 10 cycles both cameras are silent (image_processed false)
+  }
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  EXPECT_EQ(h.out.obstacles[0].schemes, scheme_us);
+  EXPECT_NEAR(h.out.obstacles[0].distance_m, 0.8, 0.05);
+  EXPECT_LT(h.out.obstacles[0].bearing_rad, 0.0);
+}
+
+TEST(ObstacleModel, SonarOnlyObstacleIsOnTheConeAxisWithWideTangentialUncertainty) {
+  Harness h;
+  for (int i = 0; i < 3; ++i) {
+    h.sonar.valid = true;
+    h.sonar.distance_m = 1.2;
+    h.sonar.side = SonarObstaclePercept::Side::left;
+    h.sonar.bearing_rad = 0.4363;
+    h.cycle();
+  }
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  const auto& o = h.out.obstacles[0];
+  EXPECT_NEAR(o.bearing_rad, 0.4363, 1e-6);
+  const Eigen::Vector2d radial = o.position_m.normalized();
+  const Eigen::Vector2d tangential(-radial.y(), radial.x());
+  EXPECT_GT(tangential.dot(o.position_covariance * tangential),
+            20.0 * radial.dot(o.position_covariance * radial));
+}
+
+TEST(ObstacleModel, StaleTracksAreRemoved) {
+  Harness h;
+  for (int i = 0; i < 5; ++i) {
+    h.features.obstacles.push_back(Harness::seen(2.5, 0.1));
+    h.cycle();
+  }
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  const double stale = h.model.parameters().stale_time_s;
+  const int silent_cycles = static_cast<int>(stale / h.frame.cycle_time_s);
+  for (int i = 0; i < silent_cycles - 2; ++i) h.cycle();
+  EXPECT_EQ(h.out.obstacles.size(), 1U) << "kept while younger than stale_time_s";
+  for (int i = 0; i < 4; ++i) h.cycle();
+  EXPECT_TRUE(h.out.obstacles.empty());
+}
+
+TEST(ObstacleModel, BadMeasurementsAreDroppedAndCounted) {
+  Harness h;
+  h.features.obstacles.push_back(Harness::seen(std::nan(""), 0.1));
+  h.features.obstacles.push_back(Harness::seen(-1.0, 0.1));
+  h.color.obstacles.push_back(Harness::seen(1.0, std::numeric_limits<double>::infinity()));
+  h.color.obstacles.push_back(Harness::seen(1.0, 0.2));
+  h.cycle();
+  EXPECT_EQ(h.out.dropped_measurements, 3);
+  EXPECT_EQ(h.model.lastMeasurements().size(), 1U);
+  h.color.obstacles.push_back(Harness::seen(1.0, 0.2));
+  h.sonar.valid = true;
+  h.sonar.distance_m = std::nan("");
+  h.cycle();
+  EXPECT_EQ(h.out.dropped_measurements, 1);
+  EXPECT_EQ(h.out.dropped_total, 4);
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  EXPECT_TRUE(std::isfinite(h.out.obstacles[0].distance_m));
+}
+
+TEST(ObstacleModel, DisagreeingSchemesAreNotGrouped) {
+  Harness h;
+  h.model.setParameters([] {
+    ObstacleModelParameters p;
+    p.min_updates = 1;
+    return p;
+  }());
+  h.color.obstacles.push_back(Harness::seen(1.0, 0.3));
+  h.features.obstacles.push_back(Harness::seen(3.5, -0.3));
+  h.cycle();
+  EXPECT_EQ(h.out.obstacles.size(), 2U);
+}
+
+TEST(ObstacleModel, RobotMotionMovesTracksInRobotFrame) {
+  Harness h;
+  for (int i = 0; i < 3; ++i) {
+    h.color.obstacles.push_back(Harness::seen(1.0, 0.0));
+    h.cycle();
+  }
+  h.odometry.pose.translation_m = {0.3, 0.0};
+  h.cycle();  // no measurement: prediction only
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  EXPECT_NEAR(h.out.obstacles[0].position_m.x(), 0.7, 0.02);
+}
+
+TEST(ObstacleModel, TemporalCuesCorrectNoisyVmDistanceOfStillObstacle) {
+  // The robot walks at 0.2 m/s; a still obstacle at (3, 1) is seen by VM only, with exact
+  // bearings and distance errors of +-0.9 m. Eq. 4 recovers the distance from the bearings.
+  auto run = [](bool temporal) {
+    Harness h;
+    ObstacleModelParameters p;
+    p.temporal_cues = temporal;
+    p.assumed_velocity_std_mps = 0.0;  // the obstacle is assumed still until bootstrapped
+    h.model.setParameters(p);
+    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
+    models[Scheme::vm].bearing->coefficients = {0.002};  // bearings are exact here
+    h.model.setErrorModels(models);
+    std::mt19937_64 rng(3);
+    std::normal_distribution<double> noise(0.0, 0.9);
+    const Eigen::Vector2d obstacle(3.0, 1.0);
+    double error_sum = 0.0;
+    int counted = 0;
+    for (int i = 0; i < 150; ++i) {
+      h.odometry.pose.translation_m = {0.2 * h.frame.time_s, 0.0};
+      const Eigen::Vector2d rel = inverseTransformPoint(h.odometry.pose, obstacle);
+      h.features.obstacles.push_back(
+          Harness::seen(std::max(0.3, rel.norm() + noise(rng)), std::atan2(rel.y(), rel.x())));
+      h.cycle();
+      if (i >= 90 && h.out.obstacles.size() == 1U) {
+        error_sum += std::abs(h.out.obstacles[0].distance_m - rel.norm());
+        ++counted;
+      }
+    }
+    EXPECT_EQ(counted, 60);
+    return error_sum / counted;
+  };
+  const double without = run(false);
+  const double with = run(true);
+  EXPECT_LT(with, 0.1);
+  EXPECT_LT(with * 3.0, without);
+}
+
+}  // namespace
+}  // namespace cuefusion
