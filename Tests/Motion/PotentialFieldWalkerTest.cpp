@@ -281,6 +281,17 @@ TEST(PotentialFieldWalker, BacksOffInsideSafetyRadiusAndStopsWithoutBackOff) {
   EXPECT_EQ(w.omega_radps, 0.0);
 }
 
+TEST(PotentialFieldWalker, StandingRobotBacksOffFromAnIntruder) {
+  Harness h;
+  h.motion.mode = MotionRequest::Mode::stand;
+  h.obstacle(1, 1.0, 0.0);
+  EXPECT_EQ(h.run().vx_mps, 0.0);
+  h.tracked.obstacles[0].position_m = {-0.2, 0.0};  // closing in from behind
+  const WalkRequest w = h.run();
+  EXPECT_TRUE(h.walker.lastStep().safety_stop);
+  EXPECT_GT(w.vx_mps, 0.0);
+}
+
 TEST(PotentialFieldWalker, OutputRespectsWalkLimitsAndSpeedFraction) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-3.0, 3.0);

@@ -228,6 +228,27 @@ void PotentialFieldNavigator::updateStagnation(const PotentialFieldParameters& p
   progress_.clear();
 }
 
+std::optional<NavigationStep> PotentialFieldNavigator::safetyBackOff(
+    const PotentialFieldParameters& p, const std::vector<FieldObstacle>& obstacles) const {
+  // Back off from everything inside the safety radius (or stop).
+  Eigen::Vector2d away = Eigen::Vector2d::Zero();
+  for (const auto& o : obstacles) {
+    if (!finite(o)) continue;
+    const double distance = o.position_m.norm();
+    if (distance >= p.safety_radius_m) continue;
+    const Eigen::Vector2d from =
+        distance > 1e-6 ? Eigen::Vector2d(o.position_m / distance) : Eigen::Vector2d::UnitX();
+    away -= from * (p.safety_radius_m - distance + 1e-3);
+  }
+  if (away.isZero()) return std::nullopt;
+  NavigationStep result;
+  result.safety_stop = true;
+  result.direction = away.normalized();
+  const Eigen::Vector2d v = result.direction * p.back_off_mps;
+  result.command = clipToWalkLimits({v.x(), v.y(), 0.0}, p);
+  return result;
+}
+
 NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, double time_s,
                                              const Eigen::Vector2d& target_robot,
                                              double speed_fraction,
@@ -237,20 +258,8 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
   releaseSides(p, target_robot);
   const double speed = std::clamp(std::isfinite(speed_fraction) ? speed_fraction : 0.0, 0.0, 1.0);
 
-  // Safety: back off from everything inside the safety radius (or stop).
-  Eigen::Vector2d away = Eigen::Vector2d::Zero();
-  for (const auto& d : discs_) {
-    const double distance = d.centre.norm();
-    if (d.predicted || distance >= p.safety_radius_m) continue;
-    const Eigen::Vector2d from =
-        distance > 1e-6 ? Eigen::Vector2d(d.centre / distance) : Eigen::Vector2d::UnitX();
-    away -= from * (p.safety_radius_m - distance + 1e-3);
-  }
-  if (!away.isZero()) {
-    result.safety_stop = true;
-    result.direction = away.normalized();
-    const Eigen::Vector2d v = result.direction * p.back_off_mps;
-    result.command = clipToWalkLimits({v.x(), v.y(), 0.0}, p);
+  if (const auto back_off = safetyBackOff(p, obstacles)) {
+    result = *back_off;
     progress_.clear();
     return result;
   }

@@ -55,6 +55,11 @@ class PotentialFieldNavigator {
                       const Eigen::Vector2d& target_robot, double speed_fraction,
                       const std::vector<FieldObstacle>& obstacles);
 
+  /// The back-off (or stop) when an obstacle is inside the safety radius, else nothing; also
+  /// for a robot that stands.
+  [[nodiscard]] std::optional<NavigationStep> safetyBackOff(
+      const PotentialFieldParameters& p, const std::vector<FieldObstacle>& obstacles) const;
+
   /// Forgets progress history and escapes (committed sides are kept: they are about
   /// obstacles, not about the target).
   void resetProgress();

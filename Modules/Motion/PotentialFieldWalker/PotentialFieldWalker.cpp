@@ -8,8 +8,16 @@ namespace cuefusion {
 void PotentialFieldWalker::update(WalkRequest& out) {
   out = WalkRequest{};
   last_step_ = NavigationStep{};
+  field_obstacles_.clear();
+  for (const auto& o : obstacles->obstacles)
+    field_obstacles_.push_back({o.id, o.position_m, o.velocity_mps, o.position_covariance});
   if (motion->mode != MotionRequest::Mode::walk_to_target) {
+    // Standing is not an excuse to be walked into: back off from what comes too close.
     navigator_.resetProgress();
+    if (const auto back_off = navigator_.safetyBackOff(params, field_obstacles_)) {
+      last_step_ = *back_off;
+      out = {back_off->command.vx_mps, back_off->command.vy_mps, back_off->command.omega_radps};
+    }
     return;
   }
   const Pose2D& target = motion->target_field;
@@ -20,9 +28,6 @@ void PotentialFieldWalker::update(WalkRequest& out) {
     return;
   }
   const Eigen::Vector2d target_robot = inverseTransformPoint(pose->pose, target.translation_m);
-  field_obstacles_.clear();
-  for (const auto& o : obstacles->obstacles)
-    field_obstacles_.push_back({o.id, o.position_m, o.velocity_mps, o.position_covariance});
   last_step_ = navigator_.step(params, frame->time_s, target_robot, motion->speed_fraction,
                                field_obstacles_);
   out.vx_mps = last_step_.command.vx_mps;
