@@ -22,7 +22,7 @@ endfunction()
 
 cuefusion_test(test_framework Framework cuefusion_framework)
 cuefusion_test(test_config Config "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_app_common>")
-cuefusion_test(test_sim2d Sim2D cuefusion_sim2d)
+cuefusion_test(test_sim2d Sim2D cuefusion_all)
 cuefusion_test(test_perception Perception "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_perception>" cuefusion_sim2d)
 cuefusion_test(test_sensing Sensing "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_sensing>")
 cuefusion_test(test_modeling Modeling "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_modeling>")
@@ -39,3 +39,9 @@ endif()
 if(TARGET test_scenarios)
   add_dependencies(test_scenarios cuefusion)
 endif()
+
+# LCM 1.3.1's typed subscription callback (a template in lcm-cpp-impl.hpp, instantiated where
+# we subscribe) casts its C user data in a way UBSan's vptr check rejects although delivery is
+# correct; only the files that subscribe opt out of that one check.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/Messages/MessagesTest.cpp
+  PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)

@@ -136,17 +136,20 @@ TEST(Messages, MissingLogIsAClearError) {
   EXPECT_THROW(CycleLogReader("/nonexistent/dir/log.lcmlog"), Error);
 }
 
+/// Collects WalkCommand messages delivered by LCM.
+struct WalkReceiver {
+  std::vector<cuefusion_msgs::WalkCommand> received;
+  void onWalk(const lcm::ReceiveBuffer* /*buffer*/, const std::string& /*channel*/,
+              const cuefusion_msgs::WalkCommand* message) {
+    received.push_back(*message);
+  }
+};
+
 TEST(Messages, WalkCommandOverMemq) {
   lcm::LCM lcm("memq://");
   ASSERT_TRUE(lcm.good());
-  struct Receiver {
-    std::vector<cuefusion_msgs::WalkCommand> received;
-    void onWalk(const lcm::ReceiveBuffer* /*buffer*/, const std::string& /*channel*/,
-                const cuefusion_msgs::WalkCommand* message) {
-      received.push_back(*message);
-    }
-  } receiver;
-  lcm.subscribe(walkChannel(2), &Receiver::onWalk, &receiver);
+  WalkReceiver receiver;
+  lcm.subscribe(walkChannel(2), &WalkReceiver::onWalk, &receiver);
   Blackboard b;
   b.get<WalkRequest>() = {0.2, -0.05, 0.4};
   b.get<HeadRequest>().yaw_rad = 0.5;
