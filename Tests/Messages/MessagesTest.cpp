@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include "Messages/Converters.h"
+#include "Framework/ModuleRegistry.h"
 #include "Messages/CycleLog.h"
+#include "Messages/LcmRobotLink.h"
 #include "Representations/Infrastructure/CameraImage.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Infrastructure/FrameInfo.h"
@@ -161,6 +163,55 @@ TEST(Messages, WalkCommandOverMemq) {
   applyWalkCommand(receiver.received.front(), target);
   EXPECT_EQ(target.get<WalkRequest>().vy_mps, -0.05);
   EXPECT_EQ(target.get<HeadRequest>().yaw_rad, 0.5);
+}
+
+}  // namespace
+}  // namespace cuefusion
+
+namespace cuefusion {
+
+/// Walks forward at the left sonar distance per second (a checkable function of the inputs).
+class LinkToyWalker : public Module<> {
+ public:
+  Requires<SonarData> sonar{this};
+  Provides<WalkRequest> walk{this};
+  void update(WalkRequest& out) { out.vx_mps = sonar->left_distance_m; }
+};
+CUEFUSION_MODULE(LinkToyWalker, "Test")
+
+namespace {
+
+TEST(Messages, RemoteCognitionAnswersEachCycleOverLcm) {
+  const auto root = std::filesystem::temp_directory_path() /
+                    ("cuefusion-link-" + std::to_string(getpid()));
+  std::filesystem::create_directories(root / "Default");
+  std::ofstream(root / "Default" / "modules.yaml")
+      << "boundary: [SonarData]\nproviders:\n  WalkRequest: LinkToyWalker\n";
+  Cognition cognition(ConfigPaths{root, "", ""}, 4);
+  lcm::LCM lcm("memq://");
+  LcmRobotServer server(lcm, cognition, 4);
+  LcmRobotClient client(lcm, 4);
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    Blackboard sensors;
+    fill(sensors, cycle);
+    sensors.get<SonarData>().left_distance_m = 0.5 + cycle;
+    const auto answer = client.exchange(makeFrameInputs(4, sensors), 1000);
+    ASSERT_TRUE(answer.has_value());
+    EXPECT_EQ(answer->cycle, cycle);
+    EXPECT_DOUBLE_EQ(answer->vx_mps, 0.5 + cycle);
+  }
+  EXPECT_EQ(server.cycles(), 3);
+  EXPECT_EQ(client.timeouts(), 0);
+  std::filesystem::remove_all(root);
+}
+
+TEST(Messages, ClientTimesOutWithoutARobotAndCountsIt) {
+  lcm::LCM lcm("memq://");
+  LcmRobotClient client(lcm, 9);
+  Blackboard sensors;
+  fill(sensors, 0);
+  EXPECT_FALSE(client.exchange(makeFrameInputs(9, sensors), 20).has_value());
+  EXPECT_EQ(client.timeouts(), 1);
 }
 
 }  // namespace
