@@ -19,15 +19,15 @@ constexpr float kCellWidth = 3.0f;  // sigma per cell (OpenCV: SIFT_DESCR_SCL_FC
 constexpr float kClip = 0.2f;
 constexpr float kTwoPi = 6.283185307179586f;
 
-/// Pixel spacing on the chosen level and the keypoint there (pyrDown keeps pixel centres at
-/// 2^L * x + (2^L - 1) / 2 in level-0 pixels).
+/// Pixel spacing on the chosen level and the keypoint there (pyrDown and resize keep pixel
+/// centres at s * x + (s - 1) / 2 in level-0 pixels for a level of pixel size s).
 struct LevelFrame {
   const cv::Mat* image;
   float x, y, spacing;
 };
 LevelFrame frameOn(const ScaleSpace& space, float x, float y, float spacing_px) {
   const int level = space.levelForSpacing(spacing_px);
-  const float scale = static_cast<float>(1 << level);
+  const auto scale = static_cast<float>(space.scale(level));
   const float shift = 0.5f * (scale - 1.f);
   return {&space.level(level), (x - shift) / scale, (y - shift) / scale, spacing_px / scale};
 }

@@ -7,19 +7,24 @@
 
 namespace cuefusion::features {
 
-/// Float pyramid: level 0 is the lightly smoothed image, level k is 2^k times smaller.
+/// Float pyramid in half-octave steps: level 0 is the lightly smoothed image, level k is
+/// 2^(k/2) times smaller (odd levels start from a resized copy), so a patch sampled at any
+/// scale finds a level whose blur is within a factor sqrt(2) of the same relative blur.
 class ScaleSpace {
  public:
   /// Builds the pyramid of an 8-bit grey image (levels stop below min_size_px on a side).
-  void build(const cv::Mat& grey, int max_levels = 6, int min_size_px = 16);
+  void build(const cv::Mat& grey, int max_levels = 12, int min_size_px = 16);
   [[nodiscard]] bool empty() const { return levels_.empty(); }
   [[nodiscard]] int levelCount() const { return static_cast<int>(levels_.size()); }
   [[nodiscard]] const cv::Mat& level(int index) const { return levels_[index]; }
+  /// Size of one pixel of level `index` in level-0 pixels.
+  [[nodiscard]] double scale(int index) const { return scales_[index]; }
   /// The level whose pixel spacing is at most `spacing_px` (level-0 pixels) and closest to it.
   [[nodiscard]] int levelForSpacing(double spacing_px) const;
 
  private:
   std::vector<cv::Mat> levels_;  ///< CV_32F
+  std::vector<double> scales_;
 };
 
 /// Bilinear sample of a CV_32F image with replicated borders.
