@@ -1,0 +1,2 @@
+# training: vision learning scene (providers as in Default/).
+boundary: [SonarData, FrameInfo, JointAngles, GroundTruth]

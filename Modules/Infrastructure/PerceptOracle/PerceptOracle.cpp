@@ -1,0 +1,128 @@
+#include "Modules/Infrastructure/PerceptOracle/PerceptOracle.h"
+
+#include <cmath>
+#include <random>
+
+#include "Framework/Math/Pose2DMath.h"
+#include "Framework/ModuleRegistry.h"
+#include "Sim2D/Rng.h"
+
+namespace cuefusion {
+
+namespace {
+
+/// One stream per (seed, robot, cycle, scheme): a cycle's draws do not depend on history.
+std::mt19937_64 cycleRng(std::uint64_t seed, int robot_id, std::int64_t cycle,
+                         std::uint64_t scheme) {
+  using sim2d::mixSeed;
+  return std::mt19937_64(mixSeed(mixSeed(seed) ^ mixSeed(static_cast<std::uint64_t>(robot_id)) ^
+                                 mixSeed(static_cast<std::uint64_t>(cycle) * 4 + scheme)));
+}
+
+}  // namespace
+
+std::vector<ImageObstacle> PerceptOracle::camera(const OracleSchemeParameters& scheme,
+                                                 std::uint64_t stream) {
+  std::vector<ImageObstacle> found;
+  auto rng = cycleRng(params.seed, robot_id_, frame->cycle, stream);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double half_fov = 0.5 * scheme.field_of_view_rad;
+  for (const auto& o : truth->obstacles) {
+    // Same number of draws per obstacle whatever happens, so streams stay aligned.
+    const double detect = unit(rng);
+    const double dn = normal(rng);
+    const double bn = normal(rng);
+    if (scheme.robots_only && !o.is_robot) continue;
+    if (o.distance_m > scheme.max_range_m) continue;
+    if (std::abs(normalizeAngle(o.bearing_rad - joints->head_yaw_rad)) > half_fov) continue;
+    if (detect >= scheme.detection_rate) continue;
+    ImageObstacle percept;
+    percept.distance_m = std::max(0.0, o.distance_m * (1.0 + scheme.distance_noise * dn));
+    percept.bearing_rad = normalizeAngle(o.bearing_rad + scheme.bearing_noise_rad * bn);
+    if (o.in_view) {
+      percept.x_px = o.box_x_px;
+      percept.y_px = o.box_y_px;
+      percept.width_px = o.box_width_px;
+      percept.height_px = o.box_height_px;
+    }
+    percept.score = 1.0;
+    found.push_back(percept);
+  }
+  if (unit(rng) < scheme.false_positive_rate) {
+    ImageObstacle phantom;
+    phantom.distance_m = 0.5 + unit(rng) * std::max(0.0, scheme.max_range_m - 0.5);
+    phantom.bearing_rad = normalizeAngle(joints->head_yaw_rad + (unit(rng) - 0.5) * 2 * half_fov);
+    phantom.score = 1.0;
+    found.push_back(phantom);
+  }
+  return found;
+}
+
+void PerceptOracle::update(ColorObstaclePercept& out) {
+  out.image_processed = truth->valid;
+  if (truth->valid) out.obstacles = camera(params.color, 0);
+}
+
+void PerceptOracle::update(FeatureObstaclePercept& out) {
+  out.image_processed = truth->valid;
+  if (!truth->valid) return;
+  out.obstacles = camera(params.feature, 1);
+  out.features = static_cast<int>(out.obstacles.size());
+  out.obstacle_matches = out.features;
+}
+
+void PerceptOracle::update(SonarObstaclePercept& out) {
+  if (!truth->valid) return;
+  const auto& scheme = params.sonar;
+  auto rng = cycleRng(params.seed, robot_id_, frame->cycle, 2);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double half_cone = 0.5 * scheme.field_of_view_rad;
+  double left = INFINITY;
+  double right = INFINITY;
+  for (const auto& o : truth->obstacles) {
+    const double detect = unit(rng);
+    if (scheme.robots_only && !o.is_robot) continue;
+    if (detect >= scheme.detection_rate) continue;
+    // Sonar measures the nearest surface, not the centre.
+    const double surface = std::max(params.sonar_min_range_m, o.distance_m - o.radius_m);
+    if (surface > scheme.max_range_m) continue;
+    if (std::abs(normalizeAngle(o.bearing_rad - params.sonar_left_axis_rad)) <= half_cone)
+      left = std::min(left, surface);
+    if (std::abs(normalizeAngle(o.bearing_rad - params.sonar_right_axis_rad)) <= half_cone)
+      right = std::min(right, surface);
+  }
+  const double fp = unit(rng);
+  const double fp_range = unit(rng);
+  const double fp_side = unit(rng);
+  const double noise = normal(rng);
+  if (fp < scheme.false_positive_rate) {
+    const double d =
+        params.sonar_min_range_m + fp_range * (scheme.max_range_m - params.sonar_min_range_m);
+    (fp_side < 0.5 ? left : right) = std::min(fp_side < 0.5 ? left : right, d);
+  }
+  if (!std::isfinite(left) && !std::isfinite(right)) return;
+  out.valid = true;
+  using Side = SonarObstaclePercept::Side;
+  // Within 0.15 m of each other the two cones see one obstacle ahead (as SonarModel decides).
+  if (std::isfinite(left) && std::isfinite(right) && std::abs(left - right) <= 0.15) {
+    out.side = Side::both;
+    out.distance_m = std::min(left, right);
+    out.bearing_rad = 0.5 * (params.sonar_left_axis_rad + params.sonar_right_axis_rad);
+  } else if (left < right) {
+    out.side = Side::left;
+    out.distance_m = left;
+    out.bearing_rad = params.sonar_left_axis_rad;
+  } else {
+    out.side = Side::right;
+    out.distance_m = right;
+    out.bearing_rad = params.sonar_right_axis_rad;
+  }
+  out.distance_m =
+      std::max(params.sonar_min_range_m, out.distance_m * (1.0 + scheme.distance_noise * noise));
+}
+
+CUEFUSION_MODULE(PerceptOracle, "Infrastructure")
+
+}  // namespace cuefusion

@@ -1,0 +1,78 @@
+#pragma once
+#include <cstdint>
+
+#include "Framework/Module.h"
+#include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Infrastructure/JointAngles.h"
+#include "Representations/Perception/ColorObstaclePercept.h"
+#include "Representations/Perception/FeatureObstaclePercept.h"
+#include "Representations/Sensing/SonarObstaclePercept.h"
+#include "Representations/Sim2D/GroundTruth.h"
+
+namespace cuefusion {
+
+/// How the oracle imitates one perception scheme.
+struct OracleSchemeParameters {
+  double detection_rate = 0.9;        ///< probability a visible obstacle is reported
+  double false_positive_rate = 0.05;  ///< probability per cycle of one phantom obstacle
+  double distance_noise = 0.1;        ///< Gaussian sigma relative to the distance
+  double bearing_noise_rad = 0.05;    ///< Gaussian sigma
+  double max_range_m = 4.0;
+  double field_of_view_rad = 0.8342;  ///< centred on the head yaw (camera schemes)
+  bool robots_only = true;            ///< static boxes are not reported
+  template <class V>
+  void visit(V& v) {
+    v("detection_rate", detection_rate);
+    v("false_positive_rate", false_positive_rate);
+    v("distance_noise", distance_noise);
+    v("bearing_noise_rad", bearing_noise_rad);
+    v("max_range_m", max_range_m);
+    v("field_of_view_rad", field_of_view_rad);
+    v("robots_only", robots_only);
+  }
+};
+
+/// Parameters of PerceptOracle: one block per scheme (VC, VM, US).
+struct PerceptOracleParameters {
+  std::uint64_t seed = 1;
+  OracleSchemeParameters color{0.9, 0.05, 0.15, 0.05, 2.0, 0.8342, true};
+  OracleSchemeParameters feature{0.7, 0.05, 0.1, 0.03, 4.0, 0.8342, true};
+  /// Sonar: field_of_view_rad is each cone's width around the sonar axes below.
+  OracleSchemeParameters sonar{0.95, 0.02, 0.05, 0.0, 1.5, 1.0472, false};
+  double sonar_left_axis_rad = 0.4363;
+  double sonar_right_axis_rad = -0.4363;
+  double sonar_min_range_m = 0.2;
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed);
+    v("color", color);
+    v("feature", feature);
+    v("sonar", sonar);
+    v("sonar_left_axis_rad", sonar_left_axis_rad);
+    v("sonar_right_axis_rad", sonar_right_axis_rad);
+    v("sonar_min_range_m", sonar_min_range_m);
+  }
+};
+
+/// Sim2D ground truth turned into the three schemes' percepts with configured detection
+/// rate, false positives, noise, range and field of view: fast behaviour tests without images.
+class PerceptOracle : public Module<PerceptOracleParameters> {
+ public:
+  Requires<FrameInfo> frame{this};
+  Requires<GroundTruth> truth{this};
+  Requires<JointAngles> joints{this};
+  Provides<ColorObstaclePercept> color{this};
+  Provides<FeatureObstaclePercept> feature{this};
+  Provides<SonarObstaclePercept> sonar{this};
+
+  void start(const ModuleContext& context) override { robot_id_ = context.robot_id; }
+  void update(ColorObstaclePercept& out);
+  void update(FeatureObstaclePercept& out);
+  void update(SonarObstaclePercept& out);
+
+ private:
+  std::vector<ImageObstacle> camera(const OracleSchemeParameters& scheme, std::uint64_t stream);
+  int robot_id_ = 0;
+};
+
+}  // namespace cuefusion

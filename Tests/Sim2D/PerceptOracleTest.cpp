@@ -1,0 +1,136 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "Modules/Infrastructure/PerceptOracle/PerceptOracle.h"
+
+namespace cuefusion {
+namespace {
+
+GroundTruthObstacle robotAt(int id, double distance_m, double bearing_rad) {
+  GroundTruthObstacle o;
+  o.id = id;
+  o.is_robot = true;
+  o.position_m = {distance_m * std::cos(bearing_rad), distance_m * std::sin(bearing_rad)};
+  o.distance_m = distance_m;
+  o.bearing_rad = bearing_rad;
+  o.radius_m = 0.15;
+  return o;
+}
+
+struct Oracle {
+  FrameInfo frame;
+  GroundTruth truth;
+  JointAngles joints;
+  PerceptOracle module;
+  explicit Oracle(const PerceptOracleParameters& p) {
+    module.setParameters(p);
+    module.frame.bind(frame);
+    module.truth.bind(truth);
+    module.joints.bind(joints);
+    module.start(ModuleContext{});
+    truth.valid = true;
+  }
+};
+
+PerceptOracleParameters exact() {
+  PerceptOracleParameters p;
+  for (auto* s : {&p.color, &p.feature, &p.sonar}) {
+    s->detection_rate = 1.0;
+    s->false_positive_rate = 0.0;
+    s->distance_noise = 0.0;
+    s->bearing_noise_rad = 0.0;
+  }
+  return p;
+}
+
+TEST(PerceptOracle, ReportsVisibleRobotsExactlyWithoutNoise) {
+  Oracle o(exact());
+  o.truth.obstacles = {robotAt(1, 1.5, 0.1), robotAt(2, 1.0, 1.2), robotAt(3, 3.0, -0.2)};
+  ColorObstaclePercept color;
+  o.module.update(color);
+  ASSERT_EQ(color.obstacles.size(), 1U);  // robot 2 is outside the FOV, robot 3 beyond 2 m
+  EXPECT_DOUBLE_EQ(color.obstacles[0].distance_m, 1.5);
+  EXPECT_DOUBLE_EQ(color.obstacles[0].bearing_rad, 0.1);
+  FeatureObstaclePercept feature;
+  o.module.update(feature);
+  EXPECT_EQ(feature.obstacles.size(), 2U);  // VM reaches 4 m
+  EXPECT_TRUE(feature.image_processed);
+  o.joints.head_yaw_rad = 1.2;  // turning the head brings robot 2 into view
+  ColorObstaclePercept turned;
+  o.module.update(turned);
+  ASSERT_EQ(turned.obstacles.size(), 1U);
+  EXPECT_DOUBLE_EQ(turned.obstacles[0].distance_m, 1.0);
+}
+
+TEST(PerceptOracle, DetectionRateAndNoiseAreStatisticallyRight) {
+  PerceptOracleParameters p = exact();
+  p.feature.detection_rate = 0.6;
+  p.feature.distance_noise = 0.1;
+  Oracle o(p);
+  o.truth.obstacles = {robotAt(1, 2.0, 0.0)};
+  int detections = 0;
+  double sum = 0.0;
+  double sum2 = 0.0;
+  for (int cycle = 0; cycle < 2000; ++cycle) {
+    o.frame.cycle = cycle;
+    FeatureObstaclePercept out;
+    o.module.update(out);
+    if (out.obstacles.empty()) continue;
+    ++detections;
+    const double e = out.obstacles[0].distance_m / 2.0 - 1.0;
+    sum += e;
+    sum2 += e * e;
+  }
+  EXPECT_NEAR(detections / 2000.0, 0.6, 0.04);
+  EXPECT_NEAR(sum / detections, 0.0, 0.01);
+  EXPECT_NEAR(std::sqrt(sum2 / detections), 0.1, 0.01);
+}
+
+TEST(PerceptOracle, SameSeedAndCycleGiveTheSamePercepts) {
+  PerceptOracleParameters p;
+  Oracle a(p);
+  Oracle b(p);
+  for (auto* o : {&a, &b}) {
+    o->truth.obstacles = {robotAt(1, 1.2, 0.05), robotAt(2, 2.5, -0.2)};
+    o->frame.cycle = 17;
+  }
+  FeatureObstaclePercept pa;
+  FeatureObstaclePercept pb;
+  a.module.update(pa);
+  b.module.update(pb);
+  ASSERT_EQ(pa.obstacles.size(), pb.obstacles.size());
+  for (std::size_t i = 0; i < pa.obstacles.size(); ++i)
+    EXPECT_EQ(pa.obstacles[i].distance_m, pb.obstacles[i].distance_m);
+}
+
+TEST(PerceptOracle, SonarSideAndSurfaceDistance) {
+  Oracle o(exact());
+  o.truth.obstacles = {robotAt(1, 1.0, 0.6)};
+  SonarObstaclePercept left;
+  o.module.update(left);
+  ASSERT_TRUE(left.valid);
+  EXPECT_EQ(left.side, SonarObstaclePercept::Side::left);
+  EXPECT_DOUBLE_EQ(left.distance_m, 0.85);
+  o.truth.obstacles = {robotAt(1, 1.0, 0.0)};
+  SonarObstaclePercept both;
+  o.module.update(both);
+  EXPECT_EQ(both.side, SonarObstaclePercept::Side::both);
+  o.truth.obstacles = {robotAt(1, 2.0, 0.0)};
+  SonarObstaclePercept none;
+  o.module.update(none);
+  EXPECT_FALSE(none.valid);
+}
+
+TEST(PerceptOracle, InvalidTruthGivesAnUnprocessedPercept) {
+  Oracle o(exact());
+  o.truth.valid = false;
+  o.truth.obstacles = {robotAt(1, 1.0, 0.0)};
+  ColorObstaclePercept color;
+  o.module.update(color);
+  EXPECT_FALSE(color.image_processed);
+  EXPECT_TRUE(color.obstacles.empty());
+}
+
+}  // namespace
+}  // namespace cuefusion
