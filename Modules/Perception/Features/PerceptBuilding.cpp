@@ -22,13 +22,28 @@ void addObstacles(const std::vector<FeatureGroup>& groups, int threshold,
                   const BoxCalibration& calibration, const CameraMatrix& camera,
                   const CameraInfo& info, double obstacle_height_m, FeatureObstaclePercept& out,
                   DetectorCounters& counters) {
-  for (const FeatureGroup& group : groups) {
+  const std::size_t first = out.obstacles.size();
+  for (const FeatureGroup& group : groups) {  // largest first
     if (group.matches() < threshold) continue;
     const auto obstacle = locateObstacle(group, calibration, camera, info, obstacle_height_m);
-    if (obstacle)
-      out.obstacles.push_back(*obstacle);
-    else
+    if (!obstacle) {
       ++counters.unlocated;
+      continue;
+    }
+    // A smaller group centred inside a larger one's full box is another part of the same
+    // obstacle: its matches count for that one.
+    const double cx = obstacle->x_px + 0.5 * obstacle->width_px;
+    const double cy = obstacle->y_px + 0.5 * obstacle->height_px;
+    bool merged = false;
+    for (std::size_t i = first; i < out.obstacles.size() && !merged; ++i) {
+      ImageObstacle& kept = out.obstacles[i];
+      if (cx >= kept.x_px && cx < kept.x_px + kept.width_px && cy >= kept.y_px &&
+          cy < kept.y_px + kept.height_px) {
+        kept.score += obstacle->score;
+        merged = true;
+      }
+    }
+    if (!merged) out.obstacles.push_back(*obstacle);
   }
 }
 

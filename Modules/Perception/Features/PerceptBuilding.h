@@ -27,7 +27,8 @@ struct DetectorCounters {
 /// The grey image of a usable frame (CV_8UC3 of CameraInfo's size), else empty (counted).
 cv::Mat usableGrey(const CameraImage& image, const CameraInfo& info, DetectorCounters& counters);
 
-/// Appends every group with at least `threshold` matches that can be located.
+/// Appends every group with at least `threshold` matches that can be located; a group centred
+/// inside an earlier (larger) group's full box is merged into it (score = summed matches).
 void addObstacles(const std::vector<FeatureGroup>& groups, int threshold,
                   const BoxCalibration& calibration, const CameraMatrix& camera,
                   const CameraInfo& info, double obstacle_height_m, FeatureObstaclePercept& out,
