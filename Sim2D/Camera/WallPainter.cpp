@@ -63,7 +63,8 @@ void WallPainter::background(const cv::Scalar& base, double noise) {
   image_.setTo(base);
   // Soft stains and uneven paint so that even bare wall is not perfectly flat.
   cv::Mat shade(std::max(2, rows_ / 40), std::max(2, cols_ / 40), CV_32F);
-  cv::randn(shade, 0.0, noise);
+  std::normal_distribution<float> normal(0.0f, static_cast<float>(noise));
+  for (auto it = shade.begin<float>(); it != shade.end<float>(); ++it) *it = normal(rng_);
   cv::Mat big;
   cv::resize(shade, big, image_.size(), 0, 0, cv::INTER_CUBIC);
   cv::Mat big3;
