@@ -7,17 +7,22 @@ namespace cuefusion::sim2d {
 
 namespace {
 
+/// The picture's margin around the carpet.
+constexpr double kMargin_m = 0.2;
+
+cv::Point toPixel(const Eigen::Vector2d& half_m, double ppm, const Eigen::Vector2d& p) {
+  return {static_cast<int>(std::lround((p.x() + half_m.x()) * ppm)),
+          static_cast<int>(std::lround((half_m.y() - p.y()) * ppm))};
+}
+
 class Canvas {
  public:
   Canvas(const Eigen::Vector2d& half_m, double ppm)
-      : half_(half_m + Eigen::Vector2d(0.2, 0.2)),
+      : half_(half_m + Eigen::Vector2d(kMargin_m, kMargin_m)),
         ppm_(ppm),
         image_(static_cast<int>(2 * half_.y() * ppm), static_cast<int>(2 * half_.x() * ppm),
                CV_8UC3, cv::Scalar(60, 60, 60)) {}
-  [[nodiscard]] cv::Point px(const Eigen::Vector2d& p) const {
-    return {static_cast<int>(std::lround((p.x() + half_.x()) * ppm_)),
-            static_cast<int>(std::lround((half_.y() - p.y()) * ppm_))};
-  }
+  [[nodiscard]] cv::Point px(const Eigen::Vector2d& p) const { return toPixel(half_, ppm_, p); }
   [[nodiscard]] int len(double m) const {
     return std::max(1, static_cast<int>(std::lround(m * ppm_)));
   }
@@ -51,6 +56,12 @@ void drawField(Canvas& c, const FieldDimensions& f, const Eigen::Vector2d& carpe
 }
 
 }  // namespace
+
+cv::Point topDownPixel(const Simulator& sim, const Eigen::Vector2d& field_m, double pixels_per_m) {
+  const Eigen::Vector2d half =
+      sim.world().carpetHalfExtents_m() + Eigen::Vector2d(kMargin_m, kMargin_m);
+  return toPixel(half, pixels_per_m, field_m);
+}
 
 cv::Mat drawTopDown(const Simulator& sim, double pixels_per_m) {
   const PhysicsWorld& world = sim.world();

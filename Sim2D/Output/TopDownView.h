@@ -10,4 +10,8 @@ namespace cuefusion::sim2d {
 /// a yellow cross.
 cv::Mat drawTopDown(const Simulator& sim, double pixels_per_m = 80.0);
 
+/// Where a field point lands in drawTopDown's picture (for drawing more on top of it).
+cv::Point topDownPixel(const Simulator& sim, const Eigen::Vector2d& field_m,
+                       double pixels_per_m = 80.0);
+
 }  // namespace cuefusion::sim2d
