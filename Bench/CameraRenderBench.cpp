@@ -55,6 +55,21 @@ void BM_BuildSurroundings(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildSurroundings)->Unit(benchmark::kMillisecond);
 
+/// The class mask in readable colours (unknown black, field green, lines white, ball orange,
+/// robot body light grey, red, blue, goal yellow, background dark grey).
+cv::Mat classMaskPicture(const cv::Mat& class_mask) {
+  const cv::Vec3b palette[] = {{0, 0, 0},     {40, 150, 40},   {255, 255, 255},
+                               {0, 128, 255}, {200, 200, 200}, {0, 0, 230},
+                               {230, 60, 0},  {0, 220, 255},   {70, 70, 70}};
+  cv::Mat picture(class_mask.size(), CV_8UC3);
+  for (int r = 0; r < class_mask.rows; ++r) {
+    for (int c = 0; c < class_mask.cols; ++c) {
+      picture.at<cv::Vec3b>(r, c) = palette[std::min<int>(class_mask.at<std::uint8_t>(r, c), 8)];
+    }
+  }
+  return picture;
+}
+
 int writeExamples(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   const RenderScene match = demoMatchScene(7);
@@ -65,22 +80,21 @@ int writeExamples(const std::filesystem::path& dir) {
     double yaw, pitch;
   };
   for (const Shot& shot :
-       {Shot{"camera_match", 0, 0.0, 0.3}, Shot{"camera_match_left", 0, 0.6, 0.25},
-        Shot{"camera_match_far", 9, 0.2, 0.2}, Shot{"camera_match_up", 3, -1.2, -0.1}}) {
+       {Shot{"camera_match", 0, 0.0, 0.12}, Shot{"camera_match_left", 0, 0.6, 0.1},
+        Shot{"camera_match_near", 2, 2.4, 0.2}, Shot{"camera_match_up", 3, -1.2, -0.1}}) {
     const RenderedFrame f =
         renderer.render(match, demoView(match, shot.robot, shot.yaw, shot.pitch), true, 1);
     cv::imwrite((dir / (std::string(shot.name) + ".png")).string(), f.bgr);
-    cv::Mat mask_vis;
-    f.class_mask.convertTo(mask_vis, CV_8U, 255.0 / 9.0);
-    cv::imwrite((dir / (std::string(shot.name) + "_classes.png")).string(), mask_vis);
+    cv::imwrite((dir / (std::string(shot.name) + "_classes.png")).string(),
+                classMaskPicture(f.class_mask));
     std::cout << shot.name << ": " << f.visible.size() << " visible obstacles\n";
   }
   const RenderScene office = demoOfficeScene(3);
   CameraRenderer office_renderer(office);
-  const RenderedFrame f = office_renderer.render(office, demoView(office, 0, 0.0, 0.25), true, 1);
+  const RenderedFrame f = office_renderer.render(office, demoView(office, 0, 0.0, 0.05), true, 1);
   cv::imwrite((dir / "camera_office.png").string(), f.bgr);
   const RenderedFrame small =
-      renderer.render(match, demoView(match, 0, 0.0, 0.3, 320, 240), false, 1);
+      renderer.render(match, demoView(match, 0, 0.0, 0.12, 320, 240), false, 1);
   cv::imwrite((dir / "camera_match_320.png").string(), small.bgr);
   return 0;
 }

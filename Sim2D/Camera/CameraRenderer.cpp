@@ -16,6 +16,7 @@ namespace cuefusion::sim2d {
 
 namespace {
 
+constexpr std::size_t kMaxObstacles = 32000;
 const cv::Vec3f kLineWhite(236, 240, 240);
 const cv::Vec3f kNet(205, 205, 200);
 const cv::Vec3f kBallOrange(20, 110, 245);
@@ -99,7 +100,10 @@ RenderedFrame CameraRenderer::render(const RenderScene& scene, const CameraView&
   frame.bgr.create(h, w, CV_8UC3);
   if (with_masks) frame.class_mask.create(h, w, CV_8U);
   cv::Mat* class_mask = with_masks ? &frame.class_mask : nullptr;
-  cv::Mat slots(h, w, CV_32S, cv::Scalar(-1));
+  // Obstacle slots per pixel (16 bit: up to kMaxObstacles obstacles), reused between frames.
+  slots_.create(h, w, CV_16S);
+  slots_.setTo(cv::Scalar(-1));
+  cv::Mat& slots = slots_;
 
   rasterizeBackground(room_, camera, frame.bgr, class_mask);
 
@@ -125,7 +129,8 @@ RenderedFrame CameraRenderer::render(const RenderScene& scene, const CameraView&
   };
   for (const RenderRobot& robot : scene.robots) {
     if (robot.id == view.robot_id) continue;
-    if (!finite(robot.pose) || !(robot.height_m > 0) || !std::isfinite(robot.height_m)) {
+    if (obstacles.size() >= kMaxObstacles || !finite(robot.pose) || !(robot.height_m > 0) ||
+        !std::isfinite(robot.height_m)) {
       ++frame.skipped_objects;
       continue;
     }
@@ -134,9 +139,9 @@ RenderedFrame CameraRenderer::render(const RenderScene& scene, const CameraView&
     addObstacle({robot.id, true, robot.pose.translation_m, robotFootprintRadius(robot)}, begin);
   }
   for (const RenderBox& box : scene.boxes) {
-    if (!finite(box.pose) || !(box.size_m.x() > 0) || !(box.size_m.y() > 0) ||
-        !(box.height_m > 0) || !std::isfinite(box.size_m.x()) || !std::isfinite(box.size_m.y()) ||
-        !std::isfinite(box.height_m)) {
+    if (obstacles.size() >= kMaxObstacles || !finite(box.pose) || !(box.size_m.x() > 0) ||
+        !(box.size_m.y() > 0) || !(box.height_m > 0) || !std::isfinite(box.size_m.x()) ||
+        !std::isfinite(box.size_m.y()) || !std::isfinite(box.height_m)) {
       ++frame.skipped_objects;
       continue;
     }
@@ -225,7 +230,7 @@ RenderedFrame CameraRenderer::render(const RenderScene& scene, const CameraView&
   if (with_masks) {
     frame.id_mask.create(h, w, CV_32S);
     for (int r = 0; r < h; ++r) {
-      const int* s = slots.ptr<int>(r);
+      const std::int16_t* s = slots.ptr<std::int16_t>(r);
       int* out = frame.id_mask.ptr<int>(r);
       for (int c = 0; c < w; ++c)
         out[c] = s[c] < 0 ? -1 : obstacles[static_cast<std::size_t>(s[c])].id;

@@ -45,6 +45,7 @@ class CameraRenderer {
   std::vector<GoalGeometry> goals_;
   std::vector<Face> barriers_;
   int room_rebuilds_ = 0;
+  cv::Mat slots_;  ///< scratch: obstacle slot per pixel
 };
 
 }  // namespace cuefusion::sim2d

@@ -11,7 +11,7 @@
 
 namespace cuefusion::sim2d {
 
-/// Paints into bgr (CV_8UC3), class mask (CV_8U, optional) and slot mask (CV_32S, -1 none).
+/// Paints into bgr (CV_8UC3), class mask (CV_8U, optional) and slot mask (CV_16S, -1 none).
 class FramePainter {
  public:
   FramePainter(const CameraProjector& camera, cv::Mat& bgr, cv::Mat* class_mask, cv::Mat& slots,

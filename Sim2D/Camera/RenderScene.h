@@ -81,7 +81,8 @@ struct RenderedFrame {
       visible;              ///< obstacles with any visible pixel (boxes and robots)
   cv::Mat class_mask;       ///< CV_8U ColorClass per pixel (on request)
   cv::Mat id_mask;          ///< CV_32S object id per pixel, -1 none (on request)
-  int skipped_objects = 0;  ///< robots, boxes or a ball left out for non-finite pose or size
+  int skipped_objects = 0;  ///< robots, boxes or a ball left out (non-finite pose or size, or
+                            ///< beyond 32000 obstacles)
 };
 
 }  // namespace cuefusion::sim2d

@@ -22,28 +22,25 @@ std::uint64_t mixSeed(std::uint64_t x) {
 SensorEffects::SensorEffects() {
   std::mt19937_64 rng(0x6E6F697365ull);  // fixed: the noise is chosen by frame_seed offsets
   std::normal_distribution<double> normal(0.0, 1.0);
-  standard_normal_q10_.resize(kTableSize + kMaxRowValues);
-  for (std::size_t i = 0; i < kTableSize; ++i) {
-    standard_normal_q10_[i] =
-        static_cast<std::int16_t>(std::clamp(std::lround(normal(rng) * 1024.0), -8000L, 8000L));
-  }
+  standard_normal_.resize(kTableSize + kMaxRowValues);
+  for (std::size_t i = 0; i < kTableSize; ++i) standard_normal_[i] = normal(rng);
   for (std::size_t i = 0; i < kMaxRowValues; ++i) {
-    standard_normal_q10_[kTableSize + i] = standard_normal_q10_[i];
+    standard_normal_[kTableSize + i] = standard_normal_[i];
   }
 }
 
-void SensorEffects::apply(cv::Mat& bgr, const Lighting& lighting, std::uint64_t frame_seed) const {
+void SensorEffects::apply(cv::Mat& bgr, const Lighting& lighting, std::uint64_t frame_seed) {
   const int cols3 = bgr.cols * 3;
   // Per-channel gain in 1/256 steps, repeated along a row so that the loop vectorises.
   std::vector<std::int32_t> gain_q8(static_cast<std::size_t>(cols3));
+  bool unit_gain = true;
   for (int i = 0; i < cols3; ++i) {
     const double factor = std::clamp(lighting.gain * lighting.color_cast[i % 3], 0.0, 16.0);
     gain_q8[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(std::lround(factor * 256.0));
+    unit_gain = unit_gain && gain_q8[static_cast<std::size_t>(i)] == 256;
   }
   const bool blur = lighting.blur_sigma_px > 0.05;
-  const int sigma_q6 =
-      static_cast<int>(std::lround(std::clamp(lighting.noise_sigma, 0.0, 100.0) * 64));
-  if (blur) {
+  if (!unit_gain && blur) {
     for (int r = 0; r < bgr.rows; ++r) {
       std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
       for (int i = 0; i < cols3; ++i) {
@@ -51,9 +48,20 @@ void SensorEffects::apply(cv::Mat& bgr, const Lighting& lighting, std::uint64_t 
             std::min(255, (p[i] * gain_q8[static_cast<std::size_t>(i)] + 128) >> 8));
       }
     }
-    cv::GaussianBlur(bgr, bgr, cv::Size(0, 0), lighting.blur_sigma_px);
-    std::fill(gain_q8.begin(), gain_q8.end(), 256);
+    unit_gain = true;
   }
+  if (blur) cv::GaussianBlur(bgr, bgr, cv::Size(0, 0), lighting.blur_sigma_px);
+  // Noise in whole grey levels, at most +-127 (sigma up to 40 keeps 3 sigma unclipped).
+  const double sigma = std::clamp(lighting.noise_sigma, 0.0, 40.0);
+  if (sigma != scaled_sigma_) {
+    scaled_.resize(standard_normal_.size());
+    for (std::size_t i = 0; i < standard_normal_.size(); ++i) {
+      scaled_[i] = static_cast<std::int8_t>(
+          std::clamp(std::lround(standard_normal_[i] * sigma), -127L, 127L));
+    }
+    scaled_sigma_ = sigma;
+  }
+  if (sigma == 0.0 && unit_gain) return;
   const std::uint64_t frame = mixSeed(frame_seed);
   const std::int32_t* gain = gain_q8.data();
   for (int r = 0; r < bgr.rows; ++r) {
@@ -62,13 +70,20 @@ void SensorEffects::apply(cv::Mat& bgr, const Lighting& lighting, std::uint64_t 
     for (int begin = 0; begin < cols3; begin += static_cast<int>(kMaxRowValues)) {
       const std::uint64_t key =
           frame + (static_cast<std::uint64_t>(r) << 8) + static_cast<std::uint64_t>(begin);
-      const std::int16_t* noise = standard_normal_q10_.data() + (mixSeed(key) & (kTableSize - 1));
-      const int end = std::min(cols3, begin + static_cast<int>(kMaxRowValues));
-      for (int i = begin; i < end; ++i) {
-        // Gain (q8) then noise: q10 * q6 = q16, rounded back to grey levels.
-        const int lit = (p[i] * gain[i] + 128) >> 8;
-        const int n = (noise[i - begin] * sigma_q6 + (1 << 15)) >> 16;
-        p[i] = static_cast<std::uint8_t>(std::clamp(lit + n, 0, 255));
+      const std::int8_t* noise = scaled_.data() + (mixSeed(key) & (kTableSize - 1));
+      std::uint8_t* q = p + begin;
+      const int n = std::min(cols3, begin + static_cast<int>(kMaxRowValues)) - begin;
+      if (unit_gain) {
+        for (int i = 0; i < n; ++i) {
+          const int v = q[i] + noise[i];
+          q[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+        }
+      } else {
+        const std::int32_t* g = gain + begin;
+        for (int i = 0; i < n; ++i) {
+          const int v = ((q[i] * g[i] + 128) >> 8) + noise[i];
+          q[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+        }
       }
     }
   }

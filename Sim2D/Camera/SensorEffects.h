@@ -18,11 +18,13 @@ class SensorEffects {
   SensorEffects();
 
   /// Applies lighting, blur (if any) and noise in place; deterministic for frame_seed.
-  void apply(cv::Mat& bgr, const Lighting& lighting, std::uint64_t frame_seed) const;
+  void apply(cv::Mat& bgr, const Lighting& lighting, std::uint64_t frame_seed);
 
  private:
   static constexpr std::size_t kTableSize = 1 << 16;
-  std::vector<std::int16_t> standard_normal_q10_;  ///< N(0, 1) * 1024, padded for one row
+  std::vector<double> standard_normal_;  ///< N(0, 1), padded for one row
+  std::vector<std::int8_t> scaled_;      ///< standard_normal_ * sigma, rounded and clipped
+  double scaled_sigma_ = -1.0;           ///< the sigma scaled_ was made for
 };
 
 /// SplitMix64: a well-mixed 64-bit hash of a seed (to derive row offsets and sub-seeds).

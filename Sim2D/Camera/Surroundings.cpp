@@ -76,7 +76,7 @@ cv::Mat officeFloorTile(std::mt19937_64& rng) {
     for (int c0 = 0; c0 < 512; c0 += 64) {
       cv::Mat cell = tile(cv::Rect(c0, r0, 64, 64));
       cell += cv::Scalar::all(shade(rng));
-      cv::rectangle(tile, cv::Rect(c0, r0, 64, 64), cv::Scalar(80, 78, 76), 1);
+      cv::rectangle(tile, cv::Rect(c0, r0, 64, 64), cv::Scalar(96, 93, 90), 1);
     }
   }
   return tile;

@@ -25,7 +25,7 @@ SlotCoverage CoverageMeter::measure(const cv::Mat& slots, const FramePainter& pa
   const cv::Rect inside = bounds & cv::Rect(0, 0, slots.cols, slots.rows);
   int minx = INT_MAX, miny = INT_MAX, maxx = INT_MIN, maxy = INT_MIN;
   for (int r = inside.y; r < inside.y + inside.height; ++r) {
-    const int* row = slots.ptr<int>(r);
+    const std::int16_t* row = slots.ptr<std::int16_t>(r);
     for (int c = inside.x; c < inside.x + inside.width; ++c) {
       if (row[c] != slot) continue;
       ++coverage.visible_pixels;

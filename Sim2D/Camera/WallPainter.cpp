@@ -82,8 +82,8 @@ void WallPainter::door(double x) {
   fill(x + 0.08, 0.95, x + 0.22, 1.0, cv::Scalar(200, 205, 210));                     // handle
   if (uniformInt(0, 1)) fill(x + 0.3, 1.3, x + 0.7, 1.9, cv::Scalar(215, 205, 185));  // glass
   if (uniformInt(0, 2) == 0) {
-    fill(x + 0.25, 2.25, x + 0.75, 2.45, cv::Scalar(60, 150, 40));  // exit sign
-    cv::putText(image_, "EXIT", px(x + 0.29, 2.29), cv::FONT_HERSHEY_SIMPLEX, 0.0014 / texel_m_ * 5,
+    fill(x + 0.2, 2.24, x + 0.8, 2.46, cv::Scalar(60, 150, 40));  // exit sign
+    cv::putText(image_, "EXIT", px(x + 0.27, 2.28), cv::FONT_HERSHEY_SIMPLEX, 0.0055 / texel_m_,
                 cv::Scalar(245, 245, 245), 2, cv::LINE_AA);
   }
 }
@@ -142,10 +142,13 @@ void WallPainter::poster(double x0, double z0, double w, double h) {
       break;
     default:  // headline and text
     {
-      // Hershey glyphs are about 20 px wide at scale 1: fit the word into 90 % of the width.
+      // Fit the word into 90 % of the width and 30 % of the height.
       const std::string word = kWords[uniformInt(0, static_cast<int>(std::size(kWords)) - 1)];
-      const double scale = 0.9 * w / texel_m_ / (20.0 * static_cast<double>(word.size()));
-      cv::putText(image_, word, px(x0 + 0.05 * w, z0 + 0.75 * h), cv::FONT_HERSHEY_DUPLEX, scale,
+      int baseline = 0;
+      const cv::Size unit = cv::getTextSize(word, cv::FONT_HERSHEY_DUPLEX, 1.0, 2, &baseline);
+      const double scale =
+          std::min(0.9 * w / texel_m_ / unit.width, 0.3 * h / texel_m_ / unit.height);
+      cv::putText(image_, word, px(x0 + 0.05 * w, z0 + 0.6 * h), cv::FONT_HERSHEY_DUPLEX, scale,
                   ink, 2, cv::LINE_AA);
     }
       textLines(x0 + 0.08 * w, z0 + 0.08 * h, x0 + 0.92 * w, z0 + 0.55 * h, ink * 0.5);
