@@ -19,13 +19,11 @@ GroundTruthObstacle robotAt(int id, double distance_m, double bearing_rad) {
 }
 
 struct Oracle {
-  FrameInfo frame;
   GroundTruth truth;
   JointAngles joints;
   PerceptOracle module;
   explicit Oracle(const PerceptOracleParameters& p) {
     module.setParameters(p);
-    module.frame.bind(frame);
     module.truth.bind(truth);
     module.joints.bind(joints);
     module.start(ModuleContext{});
@@ -73,7 +71,6 @@ TEST(PerceptOracle, DetectionRateAndNoiseAreStatisticallyRight) {
   double sum = 0.0;
   double sum2 = 0.0;
   for (int cycle = 0; cycle < 2000; ++cycle) {
-    o.frame.cycle = cycle;
     FeatureObstaclePercept out;
     o.module.update(out);
     if (out.obstacles.empty()) continue;
@@ -93,7 +90,6 @@ TEST(PerceptOracle, SameSeedAndCycleGiveTheSamePercepts) {
   Oracle b(p);
   for (auto* o : {&a, &b}) {
     o->truth.obstacles = {robotAt(1, 1.2, 0.05), robotAt(2, 2.5, -0.2)};
-    o->frame.cycle = 17;
   }
   FeatureObstaclePercept pa;
   FeatureObstaclePercept pb;

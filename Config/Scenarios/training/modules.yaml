@@ -1,2 +1,2 @@
 # training: vision learning scene (providers as in Default/).
-boundary: [SonarData, FrameInfo, JointAngles, GroundTruth]
+boundary: [SonarData, FrameInfo, JointAngles, GroundTruth, OdometryData, CameraImage, CameraInfo]

@@ -11,20 +11,24 @@ namespace cuefusion {
 
 namespace {
 
-/// One stream per (seed, robot, cycle, scheme): a cycle's draws do not depend on history.
-std::mt19937_64 cycleRng(std::uint64_t seed, int robot_id, std::int64_t cycle,
-                         std::uint64_t scheme) {
+/// One stream per (seed, robot, scheme), so the schemes' draws do not disturb each other.
+std::mt19937_64 schemeRng(std::uint64_t seed, int robot_id, std::uint64_t scheme) {
   using sim2d::mixSeed;
-  return std::mt19937_64(mixSeed(mixSeed(seed) ^ mixSeed(static_cast<std::uint64_t>(robot_id)) ^
-                                 mixSeed(static_cast<std::uint64_t>(cycle) * 4 + scheme)));
+  return std::mt19937_64(
+      mixSeed(mixSeed(seed) ^ mixSeed(static_cast<std::uint64_t>(robot_id) * 4 + scheme)));
 }
 
 }  // namespace
 
+void PerceptOracle::start(const ModuleContext& context) {
+  robot_id_ = context.robot_id;
+  for (std::uint64_t scheme = 0; scheme < rngs_.size(); ++scheme)
+    rngs_[scheme] = schemeRng(params.seed, robot_id_, scheme);
+}
+
 std::vector<ImageObstacle> PerceptOracle::camera(const OracleSchemeParameters& scheme,
-                                                 std::uint64_t stream) {
+                                                 std::mt19937_64& rng) {
   std::vector<ImageObstacle> found;
-  auto rng = cycleRng(params.seed, robot_id_, frame->cycle, stream);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> normal(0.0, 1.0);
   const double half_fov = 0.5 * scheme.field_of_view_rad;
@@ -61,13 +65,13 @@ std::vector<ImageObstacle> PerceptOracle::camera(const OracleSchemeParameters& s
 
 void PerceptOracle::update(ColorObstaclePercept& out) {
   out.image_processed = truth->valid;
-  if (truth->valid) out.obstacles = camera(params.color, 0);
+  if (truth->valid) out.obstacles = camera(params.color, rngs_[0]);
 }
 
 void PerceptOracle::update(FeatureObstaclePercept& out) {
   out.image_processed = truth->valid;
   if (!truth->valid) return;
-  out.obstacles = camera(params.feature, 1);
+  out.obstacles = camera(params.feature, rngs_[1]);
   out.features = static_cast<int>(out.obstacles.size());
   out.obstacle_matches = out.features;
 }
@@ -75,7 +79,7 @@ void PerceptOracle::update(FeatureObstaclePercept& out) {
 void PerceptOracle::update(SonarObstaclePercept& out) {
   if (!truth->valid) return;
   const auto& scheme = params.sonar;
-  auto rng = cycleRng(params.seed, robot_id_, frame->cycle, 2);
+  auto& rng = rngs_[2];
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> normal(0.0, 1.0);
   const double half_cone = 0.5 * scheme.field_of_view_rad;

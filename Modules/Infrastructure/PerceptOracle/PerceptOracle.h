@@ -1,8 +1,9 @@
 #pragma once
+#include <array>
 #include <cstdint>
+#include <random>
 
 #include "Framework/Module.h"
-#include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Perception/ColorObstaclePercept.h"
 #include "Representations/Perception/FeatureObstaclePercept.h"
@@ -58,21 +59,21 @@ struct PerceptOracleParameters {
 /// rate, false positives, noise, range and field of view: fast behaviour tests without images.
 class PerceptOracle : public Module<PerceptOracleParameters> {
  public:
-  Requires<FrameInfo> frame{this};
   Requires<GroundTruth> truth{this};
   Requires<JointAngles> joints{this};
   Provides<ColorObstaclePercept> color{this};
   Provides<FeatureObstaclePercept> feature{this};
   Provides<SonarObstaclePercept> sonar{this};
 
-  void start(const ModuleContext& context) override { robot_id_ = context.robot_id; }
+  void start(const ModuleContext& context) override;
   void update(ColorObstaclePercept& out);
   void update(FeatureObstaclePercept& out);
   void update(SonarObstaclePercept& out);
 
  private:
-  std::vector<ImageObstacle> camera(const OracleSchemeParameters& scheme, std::uint64_t stream);
+  std::vector<ImageObstacle> camera(const OracleSchemeParameters& scheme, std::mt19937_64& rng);
   int robot_id_ = 0;
+  std::array<std::mt19937_64, 3> rngs_;  ///< colour, feature, sonar
 };
 
 }  // namespace cuefusion
