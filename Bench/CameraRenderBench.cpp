@@ -81,7 +81,7 @@ int writeExamples(const std::filesystem::path& dir) {
   };
   for (const Shot& shot :
        {Shot{"camera_match", 0, 0.0, 0.12}, Shot{"camera_match_left", 0, 0.6, 0.1},
-        Shot{"camera_match_near", 2, 2.4, 0.2}, Shot{"camera_match_up", 3, -1.2, -0.1}}) {
+        Shot{"camera_match_up", 3, -1.2, -0.1}}) {
     const RenderedFrame f =
         renderer.render(match, demoView(match, shot.robot, shot.yaw, shot.pitch), true, 1);
     cv::imwrite((dir / (std::string(shot.name) + ".png")).string(), f.bgr);
