@@ -158,6 +158,11 @@ void MserDetector::buildTree() {
       sxy += x * y;
       syy += y * y;
     }
+    // Fast path: more boundary pixels at the current level (flat areas) need no mask scan.
+    if (bucket_top[level] > bucket_begin[level] + 1) {
+      current = heap[--bucket_top[level]];
+      continue;
+    }
     const int next_level = mask.lowestFrom(level);
     if (next_level < 0) break;
     current = heap[--bucket_top[next_level]];
