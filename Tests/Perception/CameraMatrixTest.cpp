@@ -138,3 +138,53 @@ TEST(CameraGeometry, DistanceFromKnownHeightInvertsTheProjection) {
 
 }  // namespace
 }  // namespace cuefusion
+
+// Against Sim2D's renderer: a robot rendered at a known place gives back its distance (from
+// its box height) and bearing (from the box centre) through the provider's camera matrix.
+#include "Sim2D/Camera/CameraRenderer.h"
+
+namespace cuefusion {
+namespace {
+
+TEST(CameraMatrixProvider, RecoversDistanceAndBearingOfARobotRenderedBySim2D) {
+  sim2d::RenderScene scene;
+  scene.lighting.noise_sigma = 0.0;
+  sim2d::RenderRobot self;
+  self.id = 0;
+  scene.robots.push_back(self);
+  sim2d::CameraRenderer renderer(scene);
+  sim2d::CameraView view;
+  view.robot_id = 0;
+  view.head_pitch_rad = 0.1;
+  view.head_yaw_rad = 0.1;
+  view.info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const CameraMatrix m =
+      provide(CameraMatrixProviderParameters{}, view.head_yaw_rad, view.head_pitch_rad);
+  ASSERT_TRUE(m.valid);
+  for (const auto& [x, y] : {std::pair{2.0, 0.4}, std::pair{1.6, -0.1}, std::pair{3.0, 0.5}}) {
+    sim2d::RenderScene s = scene;
+    sim2d::RenderRobot other;
+    other.id = 1;
+    other.pose = {{x, y}, 2.0};
+    s.robots.push_back(other);
+    const sim2d::RenderedFrame frame = renderer.render(s, view, false, 1);
+    const GroundTruthObstacle* truth = nullptr;
+    for (const auto& o : frame.visible)
+      if (o.id == 1) truth = &o;
+    ASSERT_NE(truth, nullptr) << x << "," << y;
+    ASSERT_GT(truth->visible_fraction, 0.99);
+    const double u = truth->box_x_px + 0.5 * (truth->box_width_px - 1);
+    const auto distance = distanceFromHeight(m.camera_to_robot, view.info, u, truth->box_y_px - 0.5,
+                                             truth->box_y_px + truth->box_height_px - 0.5, 0.58);
+    ASSERT_TRUE(distance.has_value());
+    // The box's bottom edge is the front of the feet, up to the footprint radius (~0.15 m)
+    // nearer than the robot's centre that the ground truth measures to.
+    EXPECT_NEAR(*distance, std::hypot(x, y) - 0.05, 0.12) << x << "," << y;
+    const double bearing = bearingOfPixel(m.camera_to_robot, view.info,
+                                          {u, truth->box_y_px + 0.5 * truth->box_height_px});
+    EXPECT_NEAR(bearing, std::atan2(y, x), 0.03) << x << "," << y;
+  }
+}
+
+}  // namespace
+}  // namespace cuefusion

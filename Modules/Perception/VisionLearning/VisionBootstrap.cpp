@@ -1,0 +1,225 @@
+#include "Modules/Perception/VisionLearning/VisionBootstrap.h"
+
+#include <yaml-cpp/yaml.h>
+#include <fstream>
+#include <sstream>
+
+#include "Framework/Error.h"
+#include "Modules/Perception/Color/ColorTable.h"
+
+namespace cuefusion::vision {
+namespace {
+
+void say(const BootstrapOptions& o, const std::string& line) {
+  if (o.log) o.log(line);
+}
+
+std::function<void(int, int)> progressOf(const BootstrapOptions& o, const std::string& what) {
+  if (!o.log) return {};
+  return [&o, what](int done, int total) {
+    if (done == total || done % 25 == 0)
+      o.log(what + ": " + std::to_string(done) + "/" + std::to_string(total));
+  };
+}
+
+std::string percent(double rate) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(1);
+  s << 100.0 * rate << " %";
+  return s.str();
+}
+
+std::string describe(const TunedCandidate& c) {
+  std::ostringstream s;
+  s << c.method;
+  if (!c.sigma_option.empty()) s << " " << c.sigma_option;
+  if (c.sigma_option == "k_sqrt") s << " K=" << c.k;
+  s << " threshold=" << c.threshold << ": TP " << percent(c.validation.tpRate()) << ", TN "
+    << percent(c.validation.tnRate());
+  if (c.database_size) s << " (" << c.database_size << " descriptors)";
+  return s.str();
+}
+
+void writeCandidate(YAML::Emitter& out, const TunedCandidate& c) {
+  out << YAML::BeginMap;
+  if (!c.sigma_option.empty()) out << YAML::Key << "sigma_option" << YAML::Value << c.sigma_option;
+  if (c.sigma_option == "k_sqrt") out << YAML::Key << "k" << YAML::Value << c.k;
+  out << YAML::Key << "threshold" << YAML::Value << c.threshold;
+  out << YAML::Key << "validation_tp_rate" << YAML::Value << c.validation.tpRate();
+  out << YAML::Key << "validation_tn_rate" << YAML::Value << c.validation.tnRate();
+  if (c.database_size) out << YAML::Key << "database_size" << YAML::Value << c.database_size;
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+DatasetSpec trainingSpec(std::uint64_t seed) {
+  DatasetSpec s;
+  s.name = "training";
+  s.with_obstacles = 30;
+  s.without_obstacles = 30;
+  s.seed = seed * 1000 + 1;
+  s.masks = true;
+  return s;
+}
+
+DatasetSpec validationSpec(std::uint64_t seed) {
+  DatasetSpec s;
+  s.name = "validation";
+  s.with_obstacles = 50;
+  s.without_obstacles = 50;
+  s.seed = seed * 1000 + 2;
+  s.masks = true;
+  return s;
+}
+
+DatasetSpec testSpec(std::uint64_t seed) {
+  DatasetSpec s;
+  s.name = "test";
+  s.with_obstacles = 150;
+  s.without_obstacles = 150;
+  s.seed = seed * 1000 + 3;
+  return s;
+}
+
+features::DogSiftParameters cappedDogParameters() {
+  features::DogSiftParameters p;
+  p.nfeatures = 200;
+  return p;
+}
+
+features::MserSiftParameters mserParameters(const std::string& sigma_option, double k) {
+  features::MserSiftParameters p;
+  p.sigma_option = sigma_option;
+  if (sigma_option == "k_sqrt") p.k = k;
+  return p;
+}
+
+BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::path& learned_dir) {
+  BootstrapResult result;
+  std::filesystem::create_directories(learned_dir);
+  const std::vector<VisionSample> training =
+      renderDataset(trainingSpec(o.seed), progressOf(o, "render training"));
+  const std::vector<VisionSample> validation =
+      renderDataset(validationSpec(o.seed), progressOf(o, "render validation"));
+  const std::vector<features::LabelledImage> train_images = labelledImages(training);
+
+  // Colour map from the training masks, checked on the validation masks.
+  ColorTableLearner learner;
+  for (const VisionSample& s : training) learner.addBgr(s.bgr, s.class_mask);
+  const ColorTable table = learner.learn(o.color);
+  result.color_cells = table.labelledCells();
+  long agree = 0, total = 0;
+  for (const VisionSample& s : validation) {
+    cv::Mat labels;
+    table.classifyBgr(s.bgr, labels);
+    for (int r = 0; r < labels.rows; r += 2)
+      for (int c = 0; c < labels.cols; c += 2) {
+        const auto truth = s.class_mask.at<std::uint8_t>(r, c);
+        if (truth == static_cast<std::uint8_t>(ColorClass::unknown)) continue;
+        ++total;
+        agree += labels.at<std::uint8_t>(r, c) == truth ? 1 : 0;
+      }
+  }
+  result.color_pixel_accuracy = total ? static_cast<double>(agree) / static_cast<double>(total) : 0;
+  table.save(learned_dir / "color_map.bin");
+  result.files.push_back("color_map.bin");
+  say(o, "colour map: " + std::to_string(result.color_cells) +
+             " labelled cells, validation pixels " + percent(result.color_pixel_accuracy) +
+             " as their mask");
+
+  // MSER-SIFT: every sigma option and K, threshold tuned on the validation set.
+  struct Option {
+    std::string sigma;
+    double k;
+  };
+  std::vector<Option> options;
+  for (double k : o.k_grid) options.push_back({"k_sqrt", k});
+  options.push_back({"max_axis", 0.0});
+  double best_accuracy = -1.0;
+  std::unique_ptr<SiftRecognizer> best;
+  for (const Option& option : options) {
+    auto recognizer =
+        std::make_unique<SiftRecognizer>(mserParameters(option.sigma, option.k), o.database);
+    recognizer->train(train_images);
+    const auto evidence = collectEvidence(*recognizer, validation);
+    TunedCandidate c{"mser_sift", option.sigma,
+                     option.k,    bestThreshold(evidence, o.max_threshold),
+                     {},          recognizer->database().size()};
+    c.validation = confusionAt(evidence, c.threshold);
+    say(o, describe(c));
+    result.mser_candidates.push_back(c);
+    if (c.validation.accuracy() > best_accuracy + 1e-12) {
+      best_accuracy = c.validation.accuracy();
+      result.mser_sift = c;
+      best = std::move(recognizer);
+    }
+  }
+  best->setThreshold(result.mser_sift.threshold);
+  best->save((learned_dir / "mser_sift_database.bin").string());
+  result.files.push_back("mser_sift_database.bin");
+
+  // DoG-SIFT baseline: the same databases and classifier, threshold tuned the same way.
+  {
+    SiftRecognizer sift(o.dog, o.database);
+    sift.train(train_images);
+    const auto evidence = collectEvidence(sift, validation, progressOf(o, "sift validation"));
+    result.sift = {
+        "sift", "", 0.0, bestThreshold(evidence, o.max_threshold), {}, sift.database().size()};
+    result.sift.validation = confusionAt(evidence, result.sift.threshold);
+    say(o, describe(result.sift));
+    sift.setThreshold(result.sift.threshold);
+    sift.save((learned_dir / "dog_sift_database.bin").string());
+    result.files.push_back("dog_sift_database.bin");
+  }
+
+  // FERN baseline: its threshold is a training parameter stored in the model, so the model is
+  // trained once to tune it and again with the tuned value when that differs.
+  if (o.train_fern) {
+    features::FernParameters fp = o.fern;
+    auto ferns = std::make_unique<FernRecognizer>(fp);
+    ferns->train(train_images);
+    const auto evidence = collectEvidence(*ferns, validation, progressOf(o, "fern validation"));
+    result.fern = {"fern", "", 0.0, bestThreshold(evidence, o.max_threshold), {}, 0};
+    result.fern.validation = confusionAt(evidence, result.fern.threshold);
+    say(o, describe(result.fern));
+    if (result.fern.threshold != fp.match_threshold) {
+      fp.match_threshold = result.fern.threshold;
+      ferns = std::make_unique<FernRecognizer>(fp);
+      ferns->train(train_images);
+    }
+    ferns->save((learned_dir / "fern_model.bin").string());
+    result.files.push_back("fern_model.bin");
+  }
+
+  YAML::Emitter out;
+  out << YAML::Comment("Written by `cuefusion learn vision`; validation = 50 + 50 images.");
+  out << YAML::BeginMap;
+  out << YAML::Key << "seed" << YAML::Value << o.seed;
+  out << YAML::Key << "color_map" << YAML::Value << YAML::BeginMap << YAML::Key << "labelled_cells"
+      << YAML::Value << result.color_cells << YAML::Key << "validation_pixel_accuracy"
+      << YAML::Value << result.color_pixel_accuracy << YAML::EndMap;
+  out << YAML::Key << "mser_sift" << YAML::Value;
+  writeCandidate(out, result.mser_sift);
+  out << YAML::Key << "mser_sift_candidates" << YAML::Value << YAML::BeginSeq;
+  for (const TunedCandidate& c : result.mser_candidates) writeCandidate(out, c);
+  out << YAML::EndSeq;
+  out << YAML::Key << "sift" << YAML::Value;
+  writeCandidate(out, result.sift);
+  if (o.train_fern) {
+    out << YAML::Key << "fern" << YAML::Value;
+    writeCandidate(out, result.fern);
+  }
+  out << YAML::EndMap;
+  {
+    std::ofstream file(learned_dir / "vision_tuning.yaml");
+    if (!file) throw Error((learned_dir / "vision_tuning.yaml").string() + ": cannot write");
+    file << out.c_str() << "\n";
+  }
+  result.files.push_back("vision_tuning.yaml");
+  say(o, "chose " + describe(result.mser_sift));
+  return result;
+}
+
+}  // namespace cuefusion::vision
