@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "Sim2D/Camera/CameraRenderer.h"
@@ -45,6 +46,20 @@ BENCHMARK(BM_Render640)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render640Masks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render320)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render320Masks)->Unit(benchmark::kMillisecond);
+
+// Baseline in the same process: a 5x5 Gaussian blur of a 640x480 colour frame, so that the
+// render times can be read as ratios on a machine whose load changes between runs.
+void BM_BaselineBlur640(benchmark::State& state) {
+  const RenderScene scene = demoMatchScene(7);
+  CameraRenderer renderer(scene);
+  const cv::Mat frame = renderer.render(scene, demoView(scene, 0, 0.0, 0.12), false, 1).bgr;
+  cv::Mat out;
+  for (auto _ : state) {
+    cv::GaussianBlur(frame, out, cv::Size(5, 5), 0.0);
+    benchmark::DoNotOptimize(out.data);
+  }
+}
+BENCHMARK(BM_BaselineBlur640)->Unit(benchmark::kMillisecond);
 
 void BM_BuildSurroundings(benchmark::State& state) {
   const RenderScene scene = demoMatchScene(7);

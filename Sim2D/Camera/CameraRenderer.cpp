@@ -206,9 +206,8 @@ RenderedFrame CameraRenderer::render(const RenderScene& scene, const CameraView&
   }
 
   // Ground truth of every obstacle with at least one visible pixel.
-  CoverageMeter meter;
   for (int slot = 0; slot < static_cast<int>(obstacles.size()); ++slot) {
-    const SlotCoverage coverage = meter.measure(slots, painter, slot);
+    const SlotCoverage coverage = meter_.measure(slots, painter, slot);
     if (coverage.visible_pixels == 0) continue;
     const ObstacleRef& ref = obstacles[static_cast<std::size_t>(slot)];
     GroundTruthObstacle truth;

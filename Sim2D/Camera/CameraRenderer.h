@@ -12,6 +12,7 @@
 #include "Sim2D/Camera/RenderScene.h"
 #include "Sim2D/Camera/SensorEffects.h"
 #include "Sim2D/Camera/Surroundings.h"
+#include "Sim2D/Camera/VisibleObstacles.h"
 
 namespace cuefusion::sim2d {
 
@@ -45,7 +46,8 @@ class CameraRenderer {
   std::vector<GoalGeometry> goals_;
   std::vector<Face> barriers_;
   int room_rebuilds_ = 0;
-  cv::Mat slots_;  ///< scratch: obstacle slot per pixel
+  cv::Mat slots_;        ///< scratch: obstacle slot per pixel
+  CoverageMeter meter_;  ///< scratch: footprint canvases
 };
 
 }  // namespace cuefusion::sim2d
