@@ -98,10 +98,10 @@ void rasterizeBackground(const Surroundings& room, const CameraProjector& camera
       wall_levels[w][static_cast<std::size_t>(k)] = level(room.walls[w], k);
   }
   const int wall_levels_used = static_cast<int>(room.walls[0].levels.size());
-  std::array<float, 8> wall_level_distance{};
+  std::array<float, 8> wall_level_distance2{};  // squared distances where level k starts
   for (int k = 1; k < wall_levels_used; ++k) {
-    wall_level_distance[static_cast<std::size_t>(k)] =
-        static_cast<float>(focal * room.walls[0].texel_m * std::ldexp(1.0, k));
+    const double d = focal * room.walls[0].texel_m * std::ldexp(1.0, k);
+    wall_level_distance2[static_cast<std::size_t>(k)] = static_cast<float>(d * d);
   }
   const std::uint8_t field_label = static_cast<std::uint8_t>(ColorClass::field_green);
   const std::uint8_t background_label = static_cast<std::uint8_t>(ColorClass::background);
@@ -129,13 +129,41 @@ void rasterizeBackground(const Surroundings& room, const CameraProjector& camera
       out[3 * u + 2] = texel[2];
       if (cls) cls[u] = label;
     };
+    // A pixel whose ray leaves the room through a wall (the nearer of the x and y walls).
+    auto wall = [&](int u, float dx, float dy, float dz, float tx, float ty) {
+      const float t_wall = std::min(tx, ty);
+      const float z = oz + t_wall * dz;
+      std::size_t index;
+      float along;
+      if (tx <= ty) {
+        const float y = oy + t_wall * dy;
+        index = dx > 0 ? 0 : 1;
+        along = dx > 0 ? ry - y : y + ry;
+      } else {
+        const float x = ox + t_wall * dx;
+        index = dy > 0 ? 2 : 3;
+        along = dy > 0 ? x + rx : rx - x;
+      }
+      const float distance2 = t_wall * t_wall * (dx * dx + dy * dy + dz * dz);
+      int k = 0;
+      while (k + 1 < wall_levels_used &&
+             distance2 > wall_level_distance2[static_cast<std::size_t>(k + 1)]) {
+        ++k;
+      }
+      put(u, clamped(wall_levels[index][static_cast<std::size_t>(k)], along, height - z),
+          background_label);
+    };
+    auto wallT = [&](float dx, float dy, float& tx, float& ty) {
+      tx = dx > 0 ? (rx - ox) / dx : (dx < 0 ? (-rx - ox) / dx : kInf);
+      ty = dy > 0 ? (ry - oy) / dy : (dy < 0 ? (-ry - oy) / dy : kInf);
+    };
     // Any pixel: the ray's first hit with the room box.
     auto generic = [&](int u) {
       const float dx = static_cast<float>(start.x()) + static_cast<float>(u) * sx;
       const float dy = static_cast<float>(start.y()) + static_cast<float>(u) * sy;
       const float dz = static_cast<float>(start.z()) + static_cast<float>(u) * sz;
-      const float tx = dx > 0 ? (rx - ox) / dx : (dx < 0 ? (-rx - ox) / dx : kInf);
-      const float ty = dy > 0 ? (ry - oy) / dy : (dy < 0 ? (-ry - oy) / dy : kInf);
+      float tx, ty;
+      wallT(dx, dy, tx, ty);
       const float t_wall = std::min(tx, ty);
       const float t_floor = dz < 0 ? -oz / dz : kInf;
       const float t_ceiling = dz > 0 ? (height - oz) / dz : kInf;
@@ -153,26 +181,15 @@ void rasterizeBackground(const Surroundings& room, const CameraProjector& camera
         put(u, tiled(ceiling_level, ox + t_ceiling * dx, oy + t_ceiling * dy), background_label);
         return;
       }
-      const float z = oz + t_wall * dz;
-      std::size_t wall;
-      float along;
-      if (tx <= ty) {
-        const float y = oy + t_wall * dy;
-        wall = dx > 0 ? 0 : 1;
-        along = dx > 0 ? ry - y : y + ry;
-      } else {
-        const float x = ox + t_wall * dx;
-        wall = dy > 0 ? 2 : 3;
-        along = dy > 0 ? x + rx : rx - x;
-      }
-      const float distance = t_wall * std::sqrt(dx * dx + dy * dy + dz * dz);
-      int k = 0;
-      while (k + 1 < wall_levels_used &&
-             distance > wall_level_distance[static_cast<std::size_t>(k + 1)]) {
-        ++k;
-      }
-      put(u, clamped(wall_levels[wall][static_cast<std::size_t>(k)], along, height - z),
-          background_label);
+      wall(u, dx, dy, dz, tx, ty);
+    };
+    // Without roll, a pixel outside the row's floor/ceiling range is known to be a wall.
+    auto wallOnly = [&](int u) {
+      const float dx = static_cast<float>(start.x()) + static_cast<float>(u) * sx;
+      const float dy = static_cast<float>(start.y()) + static_cast<float>(u) * sy;
+      float tx, ty;
+      wallT(dx, dy, tx, ty);
+      wall(u, dx, dy, static_cast<float>(start.z()), tx, ty);
     };
 
     if (sz != 0.0f || start.z() == 0.0) {
@@ -191,11 +208,11 @@ void rasterizeBackground(const Surroundings& room, const CameraProjector& camera
     restrict(x0, xs, room.room_half_m.x(), width, room_lo, room_hi);
     restrict(y0, ys, room.room_half_m.y(), width, room_lo, room_hi);
     if (room_lo > room_hi) {
-      for (int u = 0; u < width; ++u) generic(u);
+      for (int u = 0; u < width; ++u) wallOnly(u);
       continue;
     }
-    for (int u = 0; u < room_lo; ++u) generic(u);
-    for (int u = room_hi + 1; u < width; ++u) generic(u);
+    for (int u = 0; u < room_lo; ++u) wallOnly(u);
+    for (int u = room_hi + 1; u < width; ++u) wallOnly(u);
     auto span = [&](int lo, int hi, const Level& l, std::uint8_t label) {
       float x = static_cast<float>(x0 + lo * xs);
       float y = static_cast<float>(y0 + lo * ys);
