@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "Framework/Error.h"
@@ -223,6 +224,40 @@ TEST(FeatureDetectorBadInputTest, MissingDatabaseFileDegradesAtStart) {
   detector.update(percept);
   EXPECT_FALSE(percept.image_processed);
   EXPECT_EQ(detector.counters().missing_model, 1);
+}
+
+TEST(FeatureDetectorBadInputTest, StartLoadsTheLearnedDatabaseAndRejectsCorruptOnes) {
+  const auto root = std::filesystem::path(CUEFUSION_TEST_BINARY_DIR) / "feature_start_config";
+  std::filesystem::create_directories(root / "Learned");
+  features::MserSiftExtractor extractor;
+  const auto db = features::trainDescriptorDatabase(extractor, trainingImages(), {});
+  const auto file = root / "Learned" / "mser_sift_database.bin";
+  db.save(file);
+  ModuleContext context;
+  context.paths.root = root;
+  MSERSIFTDetector detector;
+  detector.start(context);
+  Scene scene;
+  bindInputs(detector, scene);
+  FeatureObstaclePercept percept;
+  detector.update(percept);
+  EXPECT_TRUE(percept.image_processed);
+  EXPECT_GT(percept.features, 0);
+  // One flipped byte: a clear error at start-up naming the file, not a silently wrong model.
+  std::string bytes(std::filesystem::file_size(file), '\0');
+  std::ifstream(file, std::ios::binary)
+      .read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes[bytes.size() / 3] = static_cast<char>(bytes[bytes.size() / 3] ^ 0x01);
+  std::ofstream(file, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  MSERSIFTDetector fresh;
+  try {
+    fresh.start(context);
+    ADD_FAILURE() << "no error for a corrupt database";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(root);
 }
 
 }  // namespace
