@@ -28,6 +28,7 @@ test-asan: deps
 	ctest --preset asan -j $(JOBS)
 
 bench: build
+	@cmake --build --preset $(PRESET) -j $(JOBS) --target benchmarks
 	@for b in $(BUILD)/bin/bench_*; do echo "== $$b"; $$b; done
 
 format:
