@@ -2,9 +2,10 @@
 robot_radius_m: 0.15  # NAO footprint radius
 obstacle_radius_m: 0.15  # tracked obstacles are robots of the same size
 clearance_margin_m: 0.06  # wanted free space between the two footprints
-uncertainty_sigmas: 2.0  # times the covariance's major-axis std dev
-max_uncertainty_inflation_m: 0.4  # cap for very uncertain tracks
+uncertainty_sigmas: 1.0  # times the covariance's major-axis std dev
+max_uncertainty_inflation_m: 0.25  # cap for very uncertain tracks
 approach_time_s: 0.8  # inflation = closing speed * this
+max_obstacle_speed_mps: 0.4  # track velocities are clipped to this (robots walk)
 prediction_time_s: 3.0  # a moving obstacle blocks its path up to this far ahead
 prediction_step_s: 0.4  # sampling of that swept path
 slow_down_distance_m: 0.3  # attraction shrinks linearly inside this
@@ -16,7 +17,7 @@ detour_lookahead_m: 2.0  # clusters with a larger clearance are ignored
 edge_offset_rad: 0.12  # aim this far beyond a blocking cluster's edge
 release_clearance_m: 1.2  # forget a side when this far away
 safety_radius_m: 0.34  # centre distance below which the robot backs off
-back_off_mps: 0.08  # 0: stop instead of backing off
+back_off_mps: 0.15  # 0: stop instead of backing off
 stagnation_window_s: 2.5  # progress is judged over this time
 stagnation_progress_m: 0.08  # less progress than this is stagnation
 escape_duration_s: 2.0
@@ -26,3 +27,5 @@ max_backward_mps: 0.15
 max_sideways_mps: 0.15
 max_turn_radps: 1.0
 turn_gain: 1.0  # omega = gain * heading error of the walk direction
+max_turn_share: 0.7  # of max_turn_radps, so that some translation is left
+facing_time_constant_s: 0.5  # low-pass of the direction the body turns to

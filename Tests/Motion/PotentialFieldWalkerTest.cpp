@@ -109,11 +109,32 @@ TEST(PotentialFieldWalker, TargetInFieldCoordinatesGoesThroughRobotPose) {
   h.pose.pose = {{1.0, 1.0}, std::numbers::pi / 2};  // facing +y
   h.target(1.0, -2.0);                               // straight behind the robot
   const WalkRequest w = h.run();
-  // Turns in place at full rate to face a walk direction behind it.
-  EXPECT_NEAR(w.vx_mps, 0.0, 1e-9);
-  EXPECT_NEAR(std::abs(w.omega_radps), h.walker.parameters().max_turn_radps, 1e-9);
-  h.target(1.0, 4.0);  // ahead
-  EXPECT_DOUBLE_EQ(h.run().vx_mps, h.walker.parameters().max_forward_mps);
+  // Walks backwards while turning (at the turn share of the limit) to face it.
+  const auto& p = h.walker.parameters();
+  EXPECT_LT(w.vx_mps, 0.0);
+  EXPECT_NEAR(std::abs(w.vy_mps), 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(w.omega_radps), p.max_turn_share * p.max_turn_radps, 1e-9);
+  EXPECT_NEAR(w.vx_mps, -p.max_backward_mps * std::sqrt(1 - std::pow(p.max_turn_share, 2)), 1e-9);
+  Harness ahead;
+  ahead.pose.pose = h.pose.pose;
+  ahead.target(1.0, 4.0);
+  EXPECT_DOUBLE_EQ(ahead.run().vx_mps, p.max_forward_mps);
+}
+
+TEST(PotentialFieldWalker, FacingDirectionIsSmoothed) {
+  Harness h;
+  h.target(0.0, 3.0);  // 90 degrees left
+  const double first = h.run().omega_radps;
+  EXPECT_GT(first, 0.0);
+  h.target(3.0, 0.0);  // now straight ahead: the facing direction follows gradually
+  const double second = h.run().omega_radps;
+  EXPECT_GT(second, 0.0);
+  EXPECT_LE(second, first);
+  // After 1.5 s (three time constants; before the stagnation escape could start).
+  for (int i = 0; i < 44; ++i) h.run();
+  const double later = h.run().omega_radps;
+  EXPECT_GT(later, 0.0);
+  EXPECT_LT(later, 0.1);
 }
 
 TEST(PotentialFieldWalker, StandRequestGivesZeroAndInvalidPoseIsCounted) {

@@ -86,18 +86,24 @@ std::vector<PotentialFieldNavigator::Disc> PotentialFieldNavigator::makeDiscs(
         distance > 1e-6 ? Eigen::Vector2d(o.position_m / distance) : Eigen::Vector2d::UnitX();
     const double inflation = std::min(p.max_uncertainty_inflation_m,
                                       p.uncertainty_sigmas * majorAxisSigma(o.covariance));
+    // Noisy track velocities are clipped to what a walking robot can do.
+    const double speed = o.velocity_mps.norm();
+    const Eigen::Vector2d velocity =
+        speed > p.max_obstacle_speed_mps
+            ? Eigen::Vector2d(o.velocity_mps * (p.max_obstacle_speed_mps / speed))
+            : o.velocity_mps;
     // Only the obstacle's own approach counts: the robot's motion is what the field steers.
-    const double closing = std::max(0.0, -o.velocity_mps.dot(towards));
+    const double closing = std::max(0.0, -velocity.dot(towards));
     const double base = p.robot_radius_m + p.clearance_margin_m + p.obstacle_radius_m + inflation;
     discs.push_back({o.id, o.position_m, base + p.approach_time_s * closing, false});
     // A moving obstacle also blocks where it will be until the robot could get there: its
     // swept path, sampled as discs, so that a crossing robot is passed behind.
-    if (o.velocity_mps.norm() < 0.02) continue;
+    if (velocity.norm() < 0.02) continue;
     const double until_s =
         std::min(p.prediction_time_s, std::max(0.0, distance - base) / p.max_forward_mps);
     const double step = std::max(p.prediction_step_s, 0.05);  // a zero step would never end
     for (double t = step; t < until_s + step; t += step)
-      discs.push_back({o.id, o.position_m + o.velocity_mps * std::min(t, until_s), base, true});
+      discs.push_back({o.id, o.position_m + velocity * std::min(t, until_s), base, true});
   }
   return discs;
 }
@@ -252,8 +258,11 @@ std::optional<NavigationStep> PotentialFieldNavigator::safetyBackOff(
 NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, double time_s,
                                              const Eigen::Vector2d& target_robot,
                                              double speed_fraction,
-                                             const std::vector<FieldObstacle>& obstacles) {
+                                             const std::vector<FieldObstacle>& obstacles,
+                                             double heading_rad) {
   NavigationStep result;
+  const double dt = time_s - last_step_s_;
+  last_step_s_ = time_s;
   discs_ = makeDiscs(p, obstacles);
   releaseSides(p, target_robot);
   const double speed = std::clamp(std::isfinite(speed_fraction) ? speed_fraction : 0.0, 0.0, 1.0);
@@ -293,9 +302,20 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
   if (force.norm() < 1e-9) return result;
   result.direction = force.normalized();
 
-  // Turn to face the walk direction; translation gets what the ellipsoid leaves.
-  const double heading_error = std::atan2(result.direction.y(), result.direction.x());
-  const double omega = std::clamp(p.turn_gain * heading_error, -p.max_turn_radps, p.max_turn_radps);
+  // Turn to face the walk direction, low-pass filtered so that the body (and the camera)
+  // does not swing with every change of the field; translation follows the field at once
+  // and gets what the ellipsoid leaves.
+  const double wanted =
+      normalizeAngle(heading_rad + std::atan2(result.direction.y(), result.direction.x()));
+  if (!facing_rad_ || dt <= 0.0 || dt > 0.5) {
+    facing_rad_ = wanted;
+  } else {
+    const double share = std::min(1.0, dt / std::max(p.facing_time_constant_s, 1e-3));
+    facing_rad_ = normalizeAngle(*facing_rad_ + share * normalizeAngle(wanted - *facing_rad_));
+  }
+  const double heading_error = normalizeAngle(*facing_rad_ - heading_rad);
+  const double max_turn = p.max_turn_share * p.max_turn_radps;
+  const double omega = std::clamp(p.turn_gain * heading_error, -max_turn, max_turn);
   const double rotation_share = std::pow(omega / p.max_turn_radps, 2);
   const double ax = result.direction.x() >= 0.0 ? p.max_forward_mps : p.max_backward_mps;
   const double along = 1.0 / std::sqrt(std::pow(result.direction.x() / ax, 2) +

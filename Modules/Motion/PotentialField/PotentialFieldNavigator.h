@@ -50,10 +50,12 @@ WalkCommand clipToWalkLimits(const WalkCommand& command, const PotentialFieldPar
 /// Keeps state between steps (committed sides, progress history); deterministic.
 class PotentialFieldNavigator {
  public:
-  /// One control step at time_s towards target_robot (robot frame).
+  /// One control step at time_s towards target_robot (robot frame); heading_rad is the
+  /// robot's heading in any fixed frame (it keeps the smoothed facing direction still while
+  /// the robot turns).
   NavigationStep step(const PotentialFieldParameters& p, double time_s,
                       const Eigen::Vector2d& target_robot, double speed_fraction,
-                      const std::vector<FieldObstacle>& obstacles);
+                      const std::vector<FieldObstacle>& obstacles, double heading_rad = 0.0);
 
   /// The back-off (or stop) when an obstacle is inside the safety radius, else nothing; also
   /// for a robot that stands.
@@ -94,6 +96,8 @@ class PotentialFieldNavigator {
   std::optional<double> escape_until_s_;
   double last_escape_end_s_ = -1e9;
   PassSide escape_side_ = PassSide::left;
+  std::optional<double> facing_rad_;  ///< smoothed direction to face (fixed frame)
+  double last_step_s_ = -1e9;
   int side_changes_ = 0;
   int escapes_ = 0;
   long rejected_obstacles_ = 0;

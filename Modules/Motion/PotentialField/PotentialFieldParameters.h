@@ -10,11 +10,12 @@ struct PotentialFieldParameters {
   double obstacle_radius_m = 0.15;   ///< tracked obstacles are robots of the same size
   double clearance_margin_m = 0.06;  ///< wanted free space between the two footprints
   // Inflation of an obstacle's radius (its uncertainty and its approach).
-  double uncertainty_sigmas = 2.0;           ///< times the covariance's major-axis std dev
-  double max_uncertainty_inflation_m = 0.4;  ///< cap for very uncertain tracks
-  double approach_time_s = 0.8;              ///< inflation = closing speed * this
-  double prediction_time_s = 3.0;  ///< a moving obstacle blocks its path up to this far ahead
-  double prediction_step_s = 0.4;  ///< sampling of that swept path
+  double uncertainty_sigmas = 1.0;            ///< times the covariance's major-axis std dev
+  double max_uncertainty_inflation_m = 0.25;  ///< cap for very uncertain tracks
+  double approach_time_s = 0.8;               ///< inflation = closing speed * this
+  double max_obstacle_speed_mps = 0.4;  ///< track velocities are clipped to this (robots walk)
+  double prediction_time_s = 3.0;       ///< a moving obstacle blocks its path up to this far ahead
+  double prediction_step_s = 0.4;       ///< sampling of that swept path
   // Attraction and repulsion.
   double slow_down_distance_m = 0.3;   ///< attraction shrinks linearly inside this
   double arrival_distance_m = 0.04;    ///< no translation nearer than this
@@ -27,7 +28,7 @@ struct PotentialFieldParameters {
   double release_clearance_m = 1.2;  ///< forget a side when this far away
   // Safety.
   double safety_radius_m = 0.34;  ///< centre distance below which the robot backs off
-  double back_off_mps = 0.08;     ///< 0: stop instead of backing off
+  double back_off_mps = 0.15;     ///< 0: stop instead of backing off
   // Escape from local minima.
   double stagnation_window_s = 2.5;     ///< progress is judged over this time
   double stagnation_progress_m = 0.08;  ///< less progress than this is stagnation
@@ -38,7 +39,9 @@ struct PotentialFieldParameters {
   double max_backward_mps = 0.15;
   double max_sideways_mps = 0.15;
   double max_turn_radps = 1.0;
-  double turn_gain = 1.0;  ///< omega = gain * heading error of the walk direction
+  double turn_gain = 1.0;               ///< omega = gain * heading error of the walk direction
+  double max_turn_share = 0.7;          ///< of max_turn_radps, so that some translation is left
+  double facing_time_constant_s = 0.5;  ///< low-pass of the direction the body turns to
 
   template <class V>
   void visit(V& v) {
@@ -48,6 +51,7 @@ struct PotentialFieldParameters {
     v("uncertainty_sigmas", uncertainty_sigmas);
     v("max_uncertainty_inflation_m", max_uncertainty_inflation_m);
     v("approach_time_s", approach_time_s);
+    v("max_obstacle_speed_mps", max_obstacle_speed_mps);
     v("prediction_time_s", prediction_time_s);
     v("prediction_step_s", prediction_step_s);
     v("slow_down_distance_m", slow_down_distance_m);
@@ -69,6 +73,8 @@ struct PotentialFieldParameters {
     v("max_sideways_mps", max_sideways_mps);
     v("max_turn_radps", max_turn_radps);
     v("turn_gain", turn_gain);
+    v("max_turn_share", max_turn_share);
+    v("facing_time_constant_s", facing_time_constant_s);
   }
 };
 

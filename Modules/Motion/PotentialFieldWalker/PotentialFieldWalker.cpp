@@ -29,7 +29,7 @@ void PotentialFieldWalker::update(WalkRequest& out) {
   }
   const Eigen::Vector2d target_robot = inverseTransformPoint(pose->pose, target.translation_m);
   last_step_ = navigator_.step(params, frame->time_s, target_robot, motion->speed_fraction,
-                               field_obstacles_);
+                               field_obstacles_, pose->pose.rotation_rad);
   out.vx_mps = last_step_.command.vx_mps;
   out.vy_mps = last_step_.command.vy_mps;
   out.omega_radps = last_step_.command.omega_radps;

@@ -1,0 +1,165 @@
+// cuefusion experiment navigation: safety trials of the crossing scenario per obstacle
+// perception policy (none, sonar, colour, MSER-SIFT, fused). A policy is a provider selection
+// (Config/Scenarios/navigation-<policy>/modules.yaml), not a code path.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "Apps/Common/Arguments.h"
+#include "Apps/Common/Command.h"
+#include "Sim2D/Scenario/ScenarioLoader.h"
+#include "Sim2D/Simulator.h"
+
+namespace cuefusion::app {
+namespace {
+
+constexpr const char* kPolicies[] = {"none", "sonar", "color", "mser_sift", "fused"};
+
+/// The outcome of one crossing trial for robot 0.
+struct Trial {
+  bool collided = false;
+  bool reached = false;
+  double time_s = 0.0;  ///< to the goal (reached only)
+  double min_clearance_m = 0.0;
+};
+
+/// Mean and (population) standard deviation.
+nlohmann::json stat(const std::vector<double>& values) {
+  if (values.empty()) return {{"mean", nullptr}, {"std", nullptr}, {"n", 0}};
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  const double mean = sum / static_cast<double>(values.size());
+  double var = 0.0;
+  for (double v : values) var += (v - mean) * (v - mean);
+  return {{"mean", mean},
+          {"std", std::sqrt(var / static_cast<double>(values.size()))},
+          {"n", values.size()}};
+}
+
+/// Runs robot 0 through the scenario until it is inside its target zone or time is up.
+Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::path& root,
+               const std::string& policy, std::uint64_t seed) {
+  sim2d::SimulatorOptions options;
+  options.config_root = root;
+  options.config_scenario = "navigation-" + policy;
+  options.seed = seed;
+  sim2d::Simulator sim(scenario, options);
+  const sim2d::RobotSettings& robot = scenario.robots.front();
+  const Eigen::Vector2d goal(robot.target.x_m, robot.target.y_m);
+  Trial trial;
+  while (!sim.finished()) {
+    sim.runCycle();
+    if ((sim.robotPose(robot.id).translation_m - goal).norm() <= robot.target.radius_m) {
+      trial.reached = true;
+      trial.time_s = sim.time_s();
+      break;  // it stands from here on: later bumps are not navigation
+    }
+  }
+  const sim2d::RobotRecord& record = sim.records().front();
+  trial.collided = record.collisions() > 0;
+  trial.min_clearance_m = record.min_clearance_m;
+  return trial;
+}
+
+int runExperimentNavigation(const std::vector<std::string>& argv) {
+  Arguments args("experiment navigation",
+                 "Safety trials (paper §4.3): robot 0 crosses the field among five random\n"
+                 "walkers (scenario crossing-oracle) with each obstacle perception policy --\n"
+                 "none (no avoidance), sonar only, colour only, MSER-SIFT only, fused -- and\n"
+                 "reports collision rate, goal rate, mean time to the goal and minimum\n"
+                 "clearance. Trial i uses seed SEED+i. Vision percepts come from PerceptOracle\n"
+                 "(see docs/results-navigation.md).");
+  args.standard()
+      .option("trials", "N", "trials per policy", "20")
+      .option("seed", "N", "seed of the first trial", "1")
+      .option("scenario", "NAME", "scenario file to run", "crossing-oracle")
+      .option("policies", "LIST", "comma-separated subset of none,sonar,color,mser_sift,fused",
+              "none,sonar,color,mser_sift,fused")
+      .flag("quiet", "no progress on stderr");
+  if (!args.parse(argv)) return 0;
+  const int trials = args.getInt("trials");
+  const int first_seed = args.getInt("seed");
+  if (trials < 1) throw UsageError("experiment navigation: --trials must be >= 1");
+  if (first_seed < 0) throw UsageError("experiment navigation: --seed must be >= 0");
+  std::vector<std::string> policies;
+  {
+    std::string list = args.get("policies") + ",";
+    for (std::size_t start = 0, comma; (comma = list.find(',', start)) != std::string::npos;
+         start = comma + 1) {
+      const std::string p = list.substr(start, comma - start);
+      if (p.empty()) continue;
+      if (std::find(std::begin(kPolicies), std::end(kPolicies), p) == std::end(kPolicies))
+        throw UsageError("experiment navigation: unknown policy '" + p +
+                         "' (none, sonar, color, mser_sift, fused)");
+      policies.push_back(p);
+    }
+  }
+  const std::filesystem::path root = args.get("config");
+  const auto location = sim2d::resolveScenario(root, args.get("scenario"));
+  const sim2d::ScenarioSettings scenario = sim2d::loadScenarioFile(location.file);
+  if (scenario.robots.empty() || !scenario.robots.front().has_target)
+    throw UsageError("experiment navigation: scenario '" + scenario.name +
+                     "' has no robot 0 with a target");
+
+  nlohmann::json result;
+  result["scenario"] = scenario.name;
+  result["trials"] = trials;
+  result["first_seed"] = first_seed;
+  const bool progress = !args.has("quiet");
+  for (const auto& policy : policies) {
+    std::vector<double> collided, reached, times, clearances;
+    for (int i = 0; i < trials; ++i) {
+      const auto seed = static_cast<std::uint64_t>(first_seed + i);
+      const Trial t = runTrial(scenario, root, policy, seed);
+      collided.push_back(t.collided ? 1.0 : 0.0);
+      reached.push_back(t.reached ? 1.0 : 0.0);
+      if (t.reached) times.push_back(t.time_s);
+      clearances.push_back(t.min_clearance_m);
+      if (progress)
+        std::fprintf(stderr, "\rnavigation %-9s trial %d/%d", policy.c_str(), i + 1, trials);
+    }
+    if (progress) std::fprintf(stderr, "\n");
+    result["policies"][policy] = {{"collision_rate", stat(collided)},
+                                  {"goal_rate", stat(reached)},
+                                  {"mean_time_s", stat(times)},
+                                  {"min_clearance_m", stat(clearances)}};
+  }
+  if (args.has("json")) {
+    std::cout << result.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("navigation: %d trial(s) per policy, scenario %s, seeds %d..%d\n", trials,
+              scenario.name.c_str(), first_seed, first_seed + trials - 1);
+  std::printf("%-10s %16s %16s %18s %20s\n", "policy", "collision rate", "goal rate",
+              "time to goal (s)", "min clearance (m)");
+  auto cell = [](const nlohmann::json& s, int width) {
+    char text[64];
+    if (s["mean"].is_null())
+      std::snprintf(text, sizeof text, "%*s", width, "-");
+    else
+      std::snprintf(text, sizeof text, "%*s", width,
+                    (std::to_string(s["mean"].get<double>()).substr(0, 5) + " ± " +
+                     std::to_string(s["std"].get<double>()).substr(0, 5))
+                        .c_str());
+    return std::string(text);
+  };
+  for (const auto& policy : policies) {
+    const auto& p = result["policies"][policy];
+    std::printf("%-10s %s %s %s %s\n", policy.c_str(), cell(p["collision_rate"], 16).c_str(),
+                cell(p["goal_rate"], 16).c_str(), cell(p["mean_time_s"], 18).c_str(),
+                cell(p["min_clearance_m"], 20).c_str());
+  }
+  std::printf(
+      "paper (§4.3, qualitative): with all cues fused the robot reaches its goal without "
+      "touching the moving robots; target here: fused 0 collisions, none collides in most "
+      "trials.\n");
+  return 0;
+}
+
+}  // namespace
+}  // namespace cuefusion::app
+
+CUEFUSION_COMMAND(ExperimentNavigation, "experiment navigation",
+                  "safety trials of the crossing scenario per obstacle perception policy",
+                  cuefusion::app::runExperimentNavigation)

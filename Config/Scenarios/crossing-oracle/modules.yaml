@@ -1,0 +1,13 @@
+# crossing-oracle: safe navigation on oracle vision percepts and simulated sonar.
+boundary: [SonarData, FrameInfo, JointAngles, GroundTruth, OdometryData]
+providers:
+  SonarObstaclePercept: SonarModel
+  ColorObstaclePercept: PerceptOracle
+  FeatureObstaclePercept: PerceptOracle
+  TrackedObstacles: ObstacleModel
+  RobotPose: RobotPoseOracle
+  MotionRequest: BehaviorControl
+  HeadRequest: BehaviorControl
+  ActivationGraph: BehaviorControl
+  BehaviorStatus: BehaviorControl
+  WalkRequest: PotentialFieldWalker

@@ -1,0 +1,35 @@
+// Scenario tests: robot 0 crosses the field among five random walkers with the safe-navigation
+// pipeline (BehaviorControl -> PotentialFieldWalker over ObstacleModel's tracks, oracle
+// vision percepts, simulated sonar) and must reach its goal without any collision.
+#include <gtest/gtest.h>
+
+#include "Framework/ConfigPaths.h"
+#include "Sim2D/Scenario/ScenarioLoader.h"
+#include "Sim2D/Simulator.h"
+
+namespace cuefusion {
+namespace {
+
+class CrossingOracle : public ::testing::TestWithParam<int> {};
+
+TEST_P(CrossingOracle, ReachesGoalWithoutCollision) {
+  const auto root = defaultConfigRoot();
+  const auto location = sim2d::resolveScenario(root, "crossing-oracle");
+  sim2d::SimulatorOptions options;
+  options.config_root = root;
+  options.config_scenario = location.config_scenario;
+  options.seed = static_cast<std::uint64_t>(GetParam());
+  sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
+  ASSERT_NE(sim.cognition(0), nullptr);
+  sim.run();
+  for (const auto& p : sim.evaluatePredicates())
+    EXPECT_TRUE(p.passed) << "seed " << GetParam() << ": " << p.predicate.type << ": " << p.detail;
+  const auto& record = sim.records().front();
+  EXPECT_EQ(record.collisions(), 0);
+  EXPECT_GT(record.min_clearance_m, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, CrossingOracle, ::testing::Values(1, 2, 3, 4, 5));
+
+}  // namespace
+}  // namespace cuefusion
