@@ -3,6 +3,8 @@
 // absent, and the masks agree with each other.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "Representations/Perception/ColorClass.h"
 #include "Tests/Sim2D/CameraTestScene.h"
 
@@ -221,6 +223,48 @@ TEST_F(GroundTruthFixture, ClassAndIdMasksAgree) {
     }
   }
   EXPECT_GT(ball, 50);
+}
+
+}  // namespace
+}  // namespace cuefusion::sim2d
+
+namespace cuefusion::sim2d {
+namespace {
+
+using namespace testing;
+
+// Random robots (some touching the camera, some behind it), random head angles within the
+// NAO's limits and a viewer anywhere on the carpet: the ground truth stays consistent.
+TEST(CameraRandomViews, GroundTruthIsConsistentEverywhere) {
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> x(-5.0, 5.0), y(-3.5, 3.5), angle(-3.14, 3.14);
+  std::uniform_real_distribution<double> yaw(-2.0, 2.0), pitch(-0.6, 0.5), near(0.15, 1.0);
+  RenderScene scene = quietScene();
+  CameraRenderer renderer(scene);
+  int visible_total = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    scene.robots.clear();
+    const Pose2D viewer{{x(rng), y(rng)}, angle(rng)};
+    scene.robots.push_back(robotAt(0, viewer, {0.0, 0.0}, 0.0));
+    scene.robots.push_back(robotAt(1, viewer, {near(rng), 0.1}, angle(rng)));  // very close
+    for (int id = 2; id < 8; ++id) {
+      scene.robots.push_back(
+          {id, {{x(rng), y(rng)}, angle(rng)}, id % 2 ? TeamColor::blue : TeamColor::red});
+    }
+    const CameraView view = viewFrom(viewer, pitch(rng), 320, 240, yaw(rng));
+    const RenderedFrame frame = renderer.render(scene, view, true, trial);
+    ASSERT_EQ(frame.bgr.size(), cv::Size(320, 240));
+    for (const GroundTruthObstacle& truth : frame.visible) {
+      const cv::Rect box(truth.box_x_px, truth.box_y_px, truth.box_width_px, truth.box_height_px);
+      ASSERT_EQ(box & cv::Rect(0, 0, 320, 240), box) << "trial " << trial;
+      EXPECT_GT(truth.visible_fraction, 0.0);
+      EXPECT_LE(truth.visible_fraction, 1.0);
+      EXPECT_EQ(maskStats<int>(frame.id_mask, truth.id).box, box) << "trial " << trial;
+      EXPECT_NE(truth.id, 0);
+      ++visible_total;
+    }
+  }
+  EXPECT_GE(visible_total, 15);  // not vacuous
 }
 
 }  // namespace
