@@ -94,6 +94,14 @@ TEST_F(GroundTruthFixture, PartlyOccludedRobotFractionMatchesItsPixels) {
   EXPECT_GT(expected, 0.05);
   EXPECT_LT(expected, 0.95);
   EXPECT_NEAR(hidden->visible_fraction, expected, 1e-9);
+  // Its box is cut to the visible part.
+  const GroundTruthObstacle* whole = findVisible(alone, 2);
+  ASSERT_NE(whole, nullptr);
+  const cv::Rect cut(hidden->box_x_px, hidden->box_y_px, hidden->box_width_px,
+                     hidden->box_height_px);
+  const cv::Rect full(whole->box_x_px, whole->box_y_px, whole->box_width_px, whole->box_height_px);
+  EXPECT_LT(cut.area(), full.area());
+  EXPECT_EQ(cut & full, cut);
 }
 
 TEST_F(GroundTruthFixture, RobotCutByTheImageBorderCountsItsHiddenPart) {
