@@ -18,7 +18,8 @@ cv::Mat cluster(std::mt19937_64& rng, int n, float centre, float spread) {
     for (int k = 0; k < 128; ++k) {
       const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
       const float base = (k % 2 == 0) == (centre > 100.f) ? centre : 255.f - centre;
-      rows.at<float>(i, k) = std::clamp(std::round(base + spread * static_cast<float>(u - 0.5)), 0.f, 255.f);
+      rows.at<float>(i, k) =
+          std::clamp(std::round(base + spread * static_cast<float>(u - 0.5)), 0.f, 255.f);
     }
   return rows;
 }
@@ -65,7 +66,8 @@ TEST(FeatureDatabaseTest, RemovesNearDuplicatesKeepsDistinctOnes) {
   cv::Mat distinct = cluster(rng, 40, 128.f, 250.f);
   cv::Mat copies = distinct.rowRange(0, 10).clone();
   for (int i = 0; i < 10; ++i)
-    for (int k = 0; k < 128; k += 16) copies.at<float>(i, k) = std::clamp(copies.at<float>(i, k) + 1.f, 0.f, 255.f);
+    for (int k = 0; k < 128; k += 16)
+      copies.at<float>(i, k) = std::clamp(copies.at<float>(i, k) + 1.f, 0.f, 255.f);
   DescriptorDatabase db;
   db.add(distinct, FeatureLabel::obstacle);
   db.add(copies, FeatureLabel::obstacle);
@@ -117,7 +119,8 @@ TEST(FeatureDatabaseTest, CorruptTruncatedOrMissingFilesAreClearErrors) {
   const auto file = tempFile("corrupt.bin");
   db.save(file);
   std::vector<char> bytes(std::filesystem::file_size(file));
-  std::ifstream(file, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ifstream(file, std::ios::binary)
+      .read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   auto expectError = [&](const std::vector<char>& content, const std::string& needle) {
     std::ofstream(file, std::ios::binary | std::ios::trunc)
         .write(content.data(), static_cast<std::streamsize>(content.size()));
@@ -157,7 +160,7 @@ TEST(FeatureGroupingTest, GroupsNearbyObstacleFeaturesAndCountsMatches) {
   ASSERT_EQ(groups.size(), 2u);
   EXPECT_EQ(groups[0].matches(), 6);
   EXPECT_EQ(groups[1].matches(), 3);
-  EXPECT_NEAR(groups[0].box.x, 96.0, 1e-6);   // leftmost centre - sigma
+  EXPECT_NEAR(groups[0].box.x, 96.0, 1e-6);  // leftmost centre - sigma
   EXPECT_NEAR(groups[0].box.width, 58.0, 1e-6);
   EXPECT_EQ(obstacleMatchesIn(keypoints, labels, cv::Rect2d(90, 190, 100, 30)), 6);
   EXPECT_EQ(obstacleMatchesIn(keypoints, labels, cv::Rect2d(290, 290, 60, 20)), 0);
