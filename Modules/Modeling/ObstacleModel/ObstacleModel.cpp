@@ -116,6 +116,7 @@ double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double
                                    params.max_distance_m};
   const double bearing_std = params.abs_error_to_std * m.bearing_error_rad;
   const CueVelocity velocity = cueVelocity(track);
+  const Eigen::Vector2d predicted = track.filter.position();
   double best_std = std::numeric_limits<double>::infinity();
   Triangulation best;
   for (const auto& previous : track.bearings) {
@@ -123,9 +124,21 @@ double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double
     const Eigen::Vector2d motion = velocity.velocity_mps * dt;
     const Triangulation t = triangulate(previous, current, motion, limits);
     if (!t.valid()) continue;
-    const double std =
-        triangulationDistanceStd(previous, current, motion, bearing_std, velocity.std_mps * dt,
-                                 params.odometry_noise_fraction * t.baseline_m);
+    // The std comes from the geometry of the track's predicted position, not from the noisy
+    // bearings themselves: choosing and weighting by a noise-driven std would favour the pairs
+    // whose noise happens to enlarge the parallax, biasing distances short.
+    const Eigen::Vector2d predicted_odometry = transformPoint(odometry->pose, predicted);
+    const Eigen::Vector2d previous_odometry =
+        predicted_odometry - Eigen::Rotation2Dd(odometry->pose.rotation_rad) * motion;
+    const Eigen::Vector2d seen_before = inverseTransformPoint(previous.odometry, previous_odometry);
+    const BearingObservation expected_previous{
+        previous.odometry, std::atan2(seen_before.y(), seen_before.x()), previous.time_s};
+    const BearingObservation expected_current{
+        odometry->pose, std::atan2(predicted.y(), predicted.x()), frame->time_s};
+    const double std = triangulationDistanceStd(expected_previous, expected_current, motion,
+                                                bearing_std, velocity.std_mps * dt,
+                                                params.odometry_noise_fraction * t.baseline_m);
+    if (!std::isfinite(std)) continue;
     if (std < best_std) {
       best_std = std;
       best = t;

@@ -1,0 +1,175 @@
+// cuefusion experiment h2: VM distance error without and with temporal cues (paper 3.4, H2).
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "Apps/Common/Arguments.h"
+#include "Apps/Common/Command.h"
+#include "Apps/cuefusion/FusionRig.h"
+#include "Framework/ConfigPaths.h"
+#include "Framework/Math/Pose2DMath.h"
+#include "Framework/Parameters.h"
+
+namespace cuefusion::app {
+namespace {
+
+using fusion::FusionRig;
+
+/// The track nearest in bearing to the obstacle, if within the gate.
+const TrackedObstacle* trackOf(const TrackedObstacles& tracks, const GroundTruthObstacle& o) {
+  const TrackedObstacle* best = nullptr;
+  double best_difference = 0.15 + std::atan2(o.radius_m, o.distance_m);
+  for (const auto& t : tracks.obstacles) {
+    const double difference = std::abs(normalizeAngle(t.bearing_rad - o.bearing_rad));
+    if (difference <= best_difference) {
+      best_difference = difference;
+      best = &t;
+    }
+  }
+  return best;
+}
+
+nlohmann::json statJson(const fusion::Stat& s) { return {{"mean", s.mean}, {"std", s.std}}; }
+
+int runExperimentH2(const std::vector<std::string>& argv) {
+  Arguments args("experiment h2",
+                 "Hypothesis H2 (paper 3.4, 4.3): obstacles beyond 1.5 m move randomly while the\n"
+                 "robot walks; the VM (MSER-SIFT) distance error without temporal cues (the\n"
+                 "measurement) and with them (ObstacleModel on VM alone, Eq. 4), mean +- std of\n"
+                 "|error| over every scored frame of every trial.");
+  args.standard()
+      .option("seed", "N", "seed of the trials", "1")
+      .option("trials", "N", "number of trials", "50")
+      .option("scenario", "NAME", "config scenario selecting the percept providers");
+  if (!args.parse(argv)) return 0;
+  const std::filesystem::path root = args.get("config");
+  const int seed = args.getInt("seed");
+  const int trials = args.getInt("trials");
+  if (seed < 0 || trials < 1) throw UsageError("experiment h2: --seed >= 0 and --trials >= 1");
+  const fusion::PerceptChoice choice =
+      fusion::choosePercepts(root, args.has("scenario") ? args.get("scenario") : "");
+  if (!choice.fallback_reason.empty())
+    std::cerr << "experiment h2: WARNING: NOT THE REAL PERCEPTION MODULES: "
+              << choice.fallback_reason << "\n";
+  const SchemeErrorModels models =
+      loadErrorModels((root / "Learned" / "error_models.yaml").string());
+
+  constexpr double walk_mps = 0.2;
+  constexpr int cycles = 120;       // 4 s per trial
+  constexpr int first_scored = 45;  // after 1.5 s: the tracker has seen a baseline
+  // The head looks to the side of the walking direction, so the robot's own motion gives the
+  // bearings parallax (walking straight at an obstacle gives none: Eq. 4 degenerates).
+  constexpr double head_yaw_rad = 0.9;
+  fusion::MatchLimits limits;
+  limits.camera_yaw_rad = head_yaw_rad;
+  FusionRig rig(root, choice.config_scenario, choice.source, static_cast<std::uint64_t>(seed), 1,
+                walk_mps, head_yaw_rad);
+  std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 104729U + 5U);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const SonarObstaclePercept no_sonar;
+  const ColorObstaclePercept no_color;
+  std::vector<double> without;
+  std::vector<double> bias_corrected;
+  std::vector<double> kalman_only;
+  std::vector<double> with;
+  for (int trial = 0; trial < trials; ++trial) {
+    Pose2D start;
+    start.translation_m = {-3.2, -2.2 + 0.6 * unit(rng)};
+    rig.placeRobot(start);
+    const double d0 = 2.4 + 1.4 * unit(rng);
+    const double b0 = head_yaw_rad - 0.3 + 0.6 * unit(rng);
+    rig.placeObstacleRelative(0, {d0 * std::cos(b0), d0 * std::sin(b0)}, 6.2832 * unit(rng));
+    rig.step();  // settle the teleports before the tracker starts
+    ObstacleModelParameters params;
+    if (const auto file = ConfigPaths{root, "", ""}.find("ObstacleModel.yaml"))
+      ParameterReader::read(loadYamlFile(file->string()), file->string(), params);
+    std::unique_ptr<ObstacleModel> tracker = rig.makeObstacleModel(models, &params);
+    ObstacleModelParameters no_cues = params;
+    no_cues.temporal_cues = false;
+    std::unique_ptr<ObstacleModel> smoother = rig.makeObstacleModel(models, &no_cues);
+    for (auto* m : {tracker.get(), smoother.get()}) {
+      m->sonar.bind(no_sonar);  // VM alone
+      m->color.bind(no_color);
+    }
+    TrackedObstacles tracks;
+    TrackedObstacles smoothed;
+    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+    for (int cycle = 0; cycle < cycles; ++cycle) {
+      // The obstacle walks randomly: a new heading and speed (<= 0.15 m/s) every second.
+      if (cycle % 30 == 0) {
+        const double heading = 6.2832 * unit(rng);
+        const double speed = 0.15 * unit(rng);
+        velocity = speed * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+      }
+      Pose2D pose = rig.obstaclePose(0);
+      pose.translation_m += velocity * sim2d::Simulator::kCycle_s;
+      rig.setObstaclePose(0, pose);
+      rig.step();
+      tracker->update(tracks);
+      smoother->update(smoothed);
+      if (cycle < first_scored) continue;
+      const GroundTruthObstacle* truth = nullptr;
+      for (const auto& o : rig.truth().obstacles)
+        if (o.id == 1) truth = &o;
+      if (truth == nullptr || truth->distance_m < 1.5) continue;
+      const fusion::SchemeFrame vm = fusion::matchVision(Scheme::vm, rig.features().obstacles,
+                                                         rig.truth(), rig.cameraRendered(), limits);
+      if (vm.matched.empty()) continue;  // scored where VM detected the obstacle
+      const TrackedObstacle* track = trackOf(tracks, *truth);
+      const TrackedObstacle* smooth = trackOf(smoothed, *truth);
+      if (track == nullptr || smooth == nullptr) continue;
+      const auto& m = vm.matched.front();
+      without.push_back(std::abs(m.measured_distance_m - m.true_distance_m));
+      bias_corrected.push_back(
+          std::abs(m.measured_distance_m - models[Scheme::vm].distance.offset - m.true_distance_m));
+      kalman_only.push_back(std::abs(smooth->distance_m - truth->distance_m));
+      with.push_back(std::abs(track->distance_m - truth->distance_m));
+    }
+    if ((trial + 1) % 10 == 0)
+      std::cerr << "experiment h2: " << trial + 1 << "/" << trials << " trials\n";
+  }
+  if (with.empty()) throw Error("experiment h2: VM never detected the obstacle; nothing scored");
+  const fusion::Stat s_without = fusion::stat(without);
+  const fusion::Stat s_with = fusion::stat(with);
+  const fusion::Stat s_bias = fusion::stat(bias_corrected);
+  const fusion::Stat s_kalman = fusion::stat(kalman_only);
+  if (args.has("json")) {
+    nlohmann::json j{
+        {"without_cm", statJson({s_without.mean * 100, s_without.std * 100, 0})},
+        {"with_cm", statJson({s_with.mean * 100, s_with.std * 100, 0})},
+        {"bias_corrected_cm", statJson({s_bias.mean * 100, s_bias.std * 100, 0})},
+        {"kalman_without_cues_cm", statJson({s_kalman.mean * 100, s_kalman.std * 100, 0})},
+        {"scored_frames", with.size()},
+        {"trials", trials},
+        {"seed", seed},
+        {"config_scenario", choice.config_scenario},
+        {"oracle_fallback", choice.fallback_reason}};
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("experiment h2 (seed %d, %d trials, %zu scored frames, %s)\n", seed, trials,
+              with.size(), choice.config_scenario.c_str());
+  if (!choice.fallback_reason.empty())
+    std::printf("  WARNING: VM is PerceptOracle noise, not MSERSIFTDetector: %s\n",
+                choice.fallback_reason.c_str());
+  std::printf("  VM distance error                    ours (cm)          paper (cm)\n");
+  std::printf("  without temporal cues (measured)   %6.1f +- %5.1f      87.4 +- 45.1\n",
+              s_without.mean * 100, s_without.std * 100);
+  std::printf("  with temporal cues (Eq. 4 + KF)    %6.1f +- %5.1f      21.7 +- 18.5\n",
+              s_with.mean * 100, s_with.std * 100);
+  std::printf("  (bias-corrected measurement        %6.1f +- %5.1f)\n", s_bias.mean * 100,
+              s_bias.std * 100);
+  std::printf("  (Kalman filter, no temporal cues   %6.1f +- %5.1f)\n", s_kalman.mean * 100,
+              s_kalman.std * 100);
+  std::printf("  reduction: %.1fx (paper %.1fx; target >= 4x)\n", s_without.mean / s_with.mean,
+              87.4 / 21.7);
+  return 0;
+}
+
+}  // namespace
+}  // namespace cuefusion::app
+
+CUEFUSION_COMMAND(ExperimentH2, "experiment h2",
+                  "H2: VM distance error without and with temporal cues (paper 3.4)",
+                  cuefusion::app::runExperimentH2)

@@ -1,0 +1,72 @@
+# Learned by `cuefusion learn error-models`: expected absolute error of each scheme's
+# distance (m) and bearing (rad) as a polynomial in the measured (d, bearing).
+provenance:
+  command: cuefusion learn error-models
+  config_scenario: fusion-real
+  percepts: real modules (SonarModel, ColorMap, MSERSIFTDetector)
+  poses: 400
+  seed: 1
+schemes:
+  us:
+    distance:
+      degree: 0
+      coefficients: [0.01947549118]
+      offset: -0.187909586
+      distance_range_m: [0.2, 1.483268512]
+      bearing_range_rad: [-0.4363, 0.4363]
+      min_error: 0.001
+      fit:
+        train_rmse: 0.02521424581
+        validation_rmse: 0.02533316423
+        mean_abs_error: 0.01947549118
+        samples: 263
+  vc:
+    distance:
+      degree: 2
+      coefficients: [2.233054772, 6.130595486, -0.2041381935, 4.227855716, -0.2631860363, 0.5181760287]
+      offset: 0.02496133775
+      distance_range_m: [0.3382553508, 13.43955834]
+      bearing_range_rad: [-0.4123246713, 0.4157380569]
+      min_error: 0.001
+      fit:
+        train_rmse: 0.4733822919
+        validation_rmse: 0.5117297933
+        mean_abs_error: 0.3353425042
+        samples: 548
+    bearing:
+      degree: 3
+      coefficients: [0.03549166472, 0.1184363293, -0.02895199331, 0.03357344126, -0.0969918428, 0.06150399869, -0.1090379074, -0.07076999297, 0.0623692152, -0.005005335316]
+      offset: -0.0004198607816
+      distance_range_m: [0.3382553508, 13.43955834]
+      bearing_range_rad: [-0.4123246713, 0.4157380569]
+      min_error: 0.001
+      fit:
+        train_rmse: 0.02410849047
+        validation_rmse: 0.0250994812
+        mean_abs_error: 0.02076608167
+        samples: 548
+  vm:
+    distance:
+      degree: 4
+      coefficients: [8.717477972, 16.41956325, 0.4319652539, -0.2641139052, 0.868868331, 1.953939824, -7.44729339, -0.5597152699, 0.3807361947, 0.07453720292, 5.998121576, -0.643678196, -0.7787066544, -0.3351063669, -1.076335137]
+      offset: 3.56202425
+      distance_range_m: [0.7132309485, 30]
+      bearing_range_rad: [-0.4266457254, 0.4389341213]
+      min_error: 0.001
+      fit:
+        train_rmse: 0.8637981507
+        validation_rmse: 0.902437758
+        mean_abs_error: 3.973224073
+        samples: 429
+    bearing:
+      degree: 2
+      coefficients: [0.001640680075, -0.01330731698, 0.004828929946, 0.02918761765, -0.0008957375951, 0.009540017629]
+      offset: -0.00265990717
+      distance_range_m: [0.7132309485, 30]
+      bearing_range_rad: [-0.4266457254, 0.4389341213]
+      min_error: 0.001
+      fit:
+        train_rmse: 0.0384922364
+        validation_rmse: 0.03875776086
+        mean_abs_error: 0.03104225294
+        samples: 429
