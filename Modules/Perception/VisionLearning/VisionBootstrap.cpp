@@ -83,6 +83,12 @@ DatasetSpec testSpec(std::uint64_t seed) {
   return s;
 }
 
+features::FernParameters bootstrapFernParameters() {
+  features::FernParameters p;
+  p.training_views = 150;
+  return p;
+}
+
 features::DogSiftParameters cappedDogParameters() {
   features::DogSiftParameters p;
   p.nfeatures = 200;

@@ -24,6 +24,9 @@ DatasetSpec testSpec(std::uint64_t seed);        ///< 150 + 150, rooms never use
 /// OpenCV SIFT with at most 200 keypoints per image (the baseline's learned configuration).
 features::DogSiftParameters cappedDogParameters();
 
+/// The FERN configuration trained by the bootstrap and timed by the experiments.
+features::FernParameters bootstrapFernParameters();
+
 /// Options of the bootstrap.
 struct BootstrapOptions {
   std::uint64_t seed = 1;
@@ -32,7 +35,8 @@ struct BootstrapOptions {
   bool train_fern = true;
   ColorTableLearningParameters color;
   features::DatabaseTrainingParameters database;
-  features::FernParameters fern;
+  /// FERN with 150 random views per training keypoint (learn vision stays within minutes).
+  features::FernParameters fern = bootstrapFernParameters();
   /// DoG-SIFT baseline: the strongest 200 keypoints per image keep its database under 2 MB.
   features::DogSiftParameters dog = cappedDogParameters();
   std::function<void(const std::string&)> log;  ///< progress lines (may be empty)

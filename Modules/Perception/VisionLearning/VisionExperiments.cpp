@@ -118,7 +118,7 @@ Stat ExperimentRun::trainingTime(Method method, int images) {
       r = std::make_unique<SiftRecognizer>(cappedDogParameters(),
                                            features::DatabaseTrainingParameters{});
     else
-      r = std::make_unique<FernRecognizer>(features::FernParameters{});
+      r = std::make_unique<FernRecognizer>(bootstrapFernParameters());
     const auto start = std::chrono::steady_clock::now();
     r->train(one);
     const auto stop = std::chrono::steady_clock::now();
