@@ -178,11 +178,15 @@ CameraView Simulator::cameraView(int id) const {
 }
 
 RenderedFrame Simulator::renderCamera(int id, bool with_masks) {
-  if (!renderer_) renderer_ = std::make_unique<CameraRenderer>(renderScene());
+  return renderWith(renderScene(), id, with_masks);
+}
+
+RenderedFrame Simulator::renderWith(const RenderScene& scene, int id, bool with_masks) {
+  if (!renderer_) renderer_ = std::make_unique<CameraRenderer>(scene);
   const std::uint64_t seed =
       mixSeed(scenario_.seed ^ mixSeed(static_cast<std::uint64_t>(cycle_) * 1000003ULL +
                                        static_cast<std::uint64_t>(id)));
-  return renderer_->render(renderScene(), cameraView(id), with_masks, seed);
+  return renderer_->render(scene, cameraView(id), with_masks, seed);
 }
 
 void Simulator::requestFrame(int id) {
@@ -202,6 +206,7 @@ const GroundTruth* Simulator::lastFrameTruth(int id) const {
 
 void Simulator::sense() {
   const double t = time_s();
+  std::optional<RenderScene> scene;  // built once per cycle, when some camera renders
   for (auto& r : robots_) {
     r->frame.reset();
     r->frame_truth.reset();
@@ -210,7 +215,8 @@ void Simulator::sense() {
     if (!r->cognition && !requested) continue;
     GroundTruth truth = groundTruth(r->settings.id);
     if (camera_enabled_ && (r->cognition || requested)) {
-      r->frame = renderCamera(r->settings.id, false);
+      if (!scene) scene = renderScene();
+      r->frame = renderWith(*scene, r->settings.id, false);
       for (const auto& seen : r->frame->visible) {
         auto it = std::find_if(truth.obstacles.begin(), truth.obstacles.end(),
                                [&](const GroundTruthObstacle& o) { return o.id == seen.id; });

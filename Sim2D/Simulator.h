@@ -97,6 +97,7 @@ class Simulator {
 
  private:
   RobotSim& robot(int id) const;
+  RenderedFrame renderWith(const RenderScene& scene, int id, bool with_masks);
   void sense();
   void think();
   void act();

@@ -1,5 +1,6 @@
 // cuefusion sim: runs a Sim2D scenario headless and writes summary.json, topdown.png and
 // optionally camera frames of robot 0 with their ground truth.
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -78,6 +79,10 @@ int runSim(const std::vector<std::string>& argv) {
   const int camera_robot = sim.robotIds().front();
   nlohmann::json frames = nlohmann::json::array();
   const bool progress = !args.has("quiet");
+  // On a terminal the progress line overwrites itself; in a log it is one line per report.
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const char* line_start = tty ? "\r" : "";
+  const char* line_end = tty ? "" : "\n";
   double next_report_s = 0.0;
   while (!sim.finished()) {
     const std::int64_t cycle = sim.cycle();
@@ -96,16 +101,16 @@ int runSim(const std::vector<std::string>& argv) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (progress && wall >= next_report_s) {
-      std::fprintf(stderr, "\rsim %s: %.1f / %.1f s simulated", sim.scenario().name.c_str(),
-                   sim.time_s(), sim.scenario().duration_s);
+      std::fprintf(stderr, "%ssim %s: %.1f / %.1f s simulated%s", line_start,
+                   sim.scenario().name.c_str(), sim.time_s(), sim.scenario().duration_s, line_end);
       next_report_s = wall + 1.0;
     }
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   if (progress)
-    std::fprintf(stderr, "\rsim %s: %.1f s simulated in %.2f s wall\n", sim.scenario().name.c_str(),
-                 sim.time_s(), wall_s);
+    std::fprintf(stderr, "%ssim %s: %.1f s simulated in %.2f s wall\n", line_start,
+                 sim.scenario().name.c_str(), sim.time_s(), wall_s);
 
   const nlohmann::json summary = sim2d::runSummary(sim, sim.scenario().name, wall_s);
   writeText(out / "summary.json", summary.dump(2) + "\n");

@@ -6,7 +6,7 @@ namespace cuefusion::sim2d {
 
 double OdometrySimulator::gaussian(double sigma) {
   if (sigma <= 0.0) return 0.0;  // no draw: zero noise leaves the stream and the value exact
-  return std::normal_distribution<double>(0.0, sigma)(rng_);
+  return sigma * normal_(rng_);
 }
 
 void OdometrySimulator::addStep(const Pose2D& before, const Pose2D& after) {

@@ -21,6 +21,7 @@ class OdometrySimulator {
   double gaussian(double sigma);
   OdometryNoise noise_;
   std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};  ///< kept: it caches its second value
   Pose2D pose_;
 };
 

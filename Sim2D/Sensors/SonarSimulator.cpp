@@ -37,16 +37,18 @@ double SonarSimulator::trueRange(const PhysicsWorld& world, int robot_id, const 
                                  double axis_rad) const {
   const Eigen::Vector2d origin = transformPoint(pose, {settings_.mount_forward_m, 0.0});
   const int n = settings_.rays_per_cone;
+  // Rotate one direction by a fixed step instead of a sin/cos per ray.
+  const double step = n == 1 ? 0.0 : settings_.cone_width_rad / (n - 1);
+  const double first =
+      pose.rotation_rad + axis_rad - (n == 1 ? 0.0 : 0.5 * settings_.cone_width_rad);
+  const Eigen::Rotation2Dd turn(step);
+  Eigen::Vector2d direction(std::cos(first), std::sin(first));
+  const b2Vec2 start(static_cast<float>(origin.x()), static_cast<float>(origin.y()));
   double nearest = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    const double offset =
-        n == 1 ? 0.0 : settings_.cone_width_rad * (static_cast<double>(i) / (n - 1) - 0.5);
-    const double angle = pose.rotation_rad + axis_rad + offset;
-    const Eigen::Vector2d end =
-        origin + settings_.max_range_m * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  for (int i = 0; i < n; ++i, direction = turn * direction) {
+    const Eigen::Vector2d end = origin + settings_.max_range_m * direction;
     NearestHit hit(world, robot_id);
-    world.world().RayCast(&hit,
-                          b2Vec2(static_cast<float>(origin.x()), static_cast<float>(origin.y())),
+    world.world().RayCast(&hit, start,
                           b2Vec2(static_cast<float>(end.x()), static_cast<float>(end.y())));
     if (hit.fraction() <= 1.0F)
       nearest = std::min(nearest, static_cast<double>(hit.fraction()) * settings_.max_range_m);
@@ -60,7 +62,7 @@ double SonarSimulator::corrupt(double range_m) {
   const double dropout = unit(rng_);
   const double false_echo = unit(rng_);
   const double false_range = unit(rng_);
-  const double noise = std::normal_distribution<double>(0.0, 1.0)(rng_);
+  const double noise = normal_(rng_);
   if (dropout < settings_.dropout_probability) return kNaN;
   if (false_echo < settings_.false_echo_probability)
     return settings_.min_range_m +

@@ -26,6 +26,7 @@ class SonarSimulator {
   double corrupt(double range_m);
   SonarSettings settings_;
   std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
 }  // namespace cuefusion::sim2d

@@ -33,14 +33,15 @@ std::vector<ImageObstacle> PerceptOracle::camera(const OracleSchemeParameters& s
   std::normal_distribution<double> normal(0.0, 1.0);
   const double half_fov = 0.5 * scheme.field_of_view_rad;
   for (const auto& o : truth->obstacles) {
-    // Same number of draws per obstacle whatever happens, so streams stay aligned.
+    // One detection draw per obstacle; noise is drawn only for reported ones (the
+    // expensive part), which keeps runs deterministic for the same inputs.
     const double detect = unit(rng);
-    const double dn = normal(rng);
-    const double bn = normal(rng);
     if (scheme.robots_only && !o.is_robot) continue;
     if (o.distance_m > scheme.max_range_m) continue;
     if (std::abs(normalizeAngle(o.bearing_rad - joints->head_yaw_rad)) > half_fov) continue;
     if (detect >= scheme.detection_rate) continue;
+    const double dn = normal(rng);
+    const double bn = normal(rng);
     ImageObstacle percept;
     percept.distance_m = std::max(0.0, o.distance_m * (1.0 + scheme.distance_noise * dn));
     percept.bearing_rad = normalizeAngle(o.bearing_rad + scheme.bearing_noise_rad * bn);
