@@ -93,10 +93,17 @@ cv::Mat drawTopDown(const Simulator& sim, double pixels_per_m) {
   for (std::size_t i = 0; i < sim.records().size(); ++i) {
     const RobotRecord& r = sim.records()[i];
     const cv::Scalar colour = r.team == "red" ? cv::Scalar(40, 40, 230) : cv::Scalar(230, 90, 30);
-    std::vector<cv::Point> path;
-    for (const auto& s : r.trajectory) path.push_back(c.px(s.pose.translation_m));
-    cv::polylines(c.image(), path, false, colour, 2, cv::LINE_AA);
-    cv::circle(c.image(), path.front(), 4, colour, cv::FILLED);
+    // One polyline per walked stretch: a placement by hand (teleport) is not drawn as a path.
+    std::vector<std::vector<cv::Point>> stretches(1);
+    for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+      if (k > 0 &&
+          (r.trajectory[k].pose.translation_m - r.trajectory[k - 1].pose.translation_m).norm() >
+              0.3)
+        stretches.emplace_back();
+      stretches.back().push_back(c.px(r.trajectory[k].pose.translation_m));
+    }
+    cv::polylines(c.image(), stretches, false, colour, 2, cv::LINE_AA);
+    cv::circle(c.image(), stretches.front().front(), 4, colour, cv::FILLED);
     const Pose2D end = r.trajectory.back().pose;
     cv::circle(c.image(), c.px(end.translation_m), c.len(PhysicsWorld::kRobotRadius_m), colour, 2,
                cv::LINE_AA);
