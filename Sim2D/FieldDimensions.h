@@ -5,9 +5,9 @@ namespace cuefusion::sim2d {
 
 /// Field measures in metres; field frame origin at the centre, x towards the opponent goal.
 struct FieldDimensions {
-  double length_m = 9.0;             ///< play area (between the goal lines)
+  double length_m = 9.0;  ///< play area (between the goal lines)
   double width_m = 6.0;
-  double border_m = 0.7;             ///< carpet beyond the lines (10.4 x 7.4 m carpet)
+  double border_m = 0.7;  ///< carpet beyond the lines (10.4 x 7.4 m carpet)
   double line_width_m = 0.05;
   double center_circle_diameter_m = 1.5;
   double penalty_area_length_m = 1.65;
@@ -19,7 +19,7 @@ struct FieldDimensions {
   double goal_post_diameter_m = 0.1;
   double goal_height_m = 0.8;
   double goal_depth_m = 0.5;
-  double barrier_height_m = 0.3;        ///< walls around the carpet
+  double barrier_height_m = 0.3;  ///< walls around the carpet
 
   template <class V>
   void visit(V& v) {
