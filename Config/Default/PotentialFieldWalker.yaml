@@ -8,6 +8,7 @@ approach_time_s: 0.8  # inflation = closing speed * this
 max_obstacle_speed_mps: 0.4  # track velocities are clipped to this (robots walk)
 prediction_time_s: 3.0  # a moving obstacle blocks its path up to this far ahead
 prediction_step_s: 0.4  # sampling of that swept path
+min_track_updates: 3  # younger tracks are ignored (one-off false echoes)
 slow_down_distance_m: 0.3  # attraction shrinks linearly inside this
 arrival_distance_m: 0.04  # no translation nearer than this
 influence_clearance_m: 0.5  # repulsion acts while the clearance is below this

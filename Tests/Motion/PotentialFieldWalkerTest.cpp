@@ -41,6 +41,7 @@ struct Harness {
     o.position_m = {x, y};
     o.velocity_mps = v;
     o.position_covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
+    o.updates = 10;
     tracked.obstacles.push_back(o);
   }
   WalkRequest run() {
@@ -153,6 +154,17 @@ TEST(PotentialFieldWalker, StandRequestGivesZeroAndInvalidPoseIsCounted) {
   w = h.run();
   EXPECT_EQ(w.vx_mps, 0.0);
   EXPECT_EQ(h.walker.invalidInputCycles(), 2);
+}
+
+TEST(PotentialFieldWalker, YoungTracksAreIgnored) {
+  Harness h;
+  h.target(3.0, 0.0);
+  h.obstacle(1, 0.25, 0.0);  // inside the safety radius
+  h.tracked.obstacles[0].updates = h.walker.parameters().min_track_updates - 1;
+  EXPECT_DOUBLE_EQ(h.run().vx_mps, h.walker.parameters().max_forward_mps);
+  h.tracked.obstacles[0].updates = h.walker.parameters().min_track_updates;
+  h.run();
+  EXPECT_TRUE(h.walker.lastStep().safety_stop);
 }
 
 TEST(PotentialFieldWalker, NonFiniteObstacleIsSkippedAndCounted) {

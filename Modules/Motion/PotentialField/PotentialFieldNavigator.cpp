@@ -15,6 +15,10 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kMaxDetourRad = 2.6;  // never aim further back than this
 
+bool young(const FieldObstacle& o, const PotentialFieldParameters& p) {
+  return o.updates < p.min_track_updates;
+}
+
 bool finite(const FieldObstacle& o) {
   return o.position_m.allFinite() && o.velocity_mps.allFinite() && o.covariance.allFinite();
 }
@@ -81,6 +85,7 @@ std::vector<PotentialFieldNavigator::Disc> PotentialFieldNavigator::makeDiscs(
       ++rejected_obstacles_;
       continue;
     }
+    if (young(o, p)) continue;
     const double distance = o.position_m.norm();
     const Eigen::Vector2d towards =
         distance > 1e-6 ? Eigen::Vector2d(o.position_m / distance) : Eigen::Vector2d::UnitX();
@@ -239,7 +244,7 @@ std::optional<NavigationStep> PotentialFieldNavigator::safetyBackOff(
   // Back off from everything inside the safety radius (or stop).
   Eigen::Vector2d away = Eigen::Vector2d::Zero();
   for (const auto& o : obstacles) {
-    if (!finite(o)) continue;
+    if (!finite(o) || young(o, p)) continue;
     const double distance = o.position_m.norm();
     if (distance >= p.safety_radius_m) continue;
     const Eigen::Vector2d from =

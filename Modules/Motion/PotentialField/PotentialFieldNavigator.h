@@ -19,6 +19,7 @@ struct FieldObstacle {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< over ground, robot axes
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();    ///< of position_m
+  int updates = 1000;  ///< measurements merged into the track (young tracks may be phantoms)
 };
 
 /// A body velocity command in robot coordinates.

@@ -16,6 +16,7 @@ struct PotentialFieldParameters {
   double max_obstacle_speed_mps = 0.4;  ///< track velocities are clipped to this (robots walk)
   double prediction_time_s = 3.0;       ///< a moving obstacle blocks its path up to this far ahead
   double prediction_step_s = 0.4;       ///< sampling of that swept path
+  int min_track_updates = 3;            ///< younger tracks are ignored (one-off false echoes)
   // Attraction and repulsion.
   double slow_down_distance_m = 0.3;   ///< attraction shrinks linearly inside this
   double arrival_distance_m = 0.04;    ///< no translation nearer than this
@@ -54,6 +55,7 @@ struct PotentialFieldParameters {
     v("max_obstacle_speed_mps", max_obstacle_speed_mps);
     v("prediction_time_s", prediction_time_s);
     v("prediction_step_s", prediction_step_s);
+    v("min_track_updates", min_track_updates);
     v("slow_down_distance_m", slow_down_distance_m);
     v("arrival_distance_m", arrival_distance_m);
     v("influence_clearance_m", influence_clearance_m);
