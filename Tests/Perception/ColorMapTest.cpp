@@ -296,3 +296,59 @@ TEST_F(ColorMapModuleTest, SegmentsAndDetectsARobotOfKnownColours) {
 
 }  // namespace
 }  // namespace cuefusion
+
+// On a Sim2D frame: the colour map learned from rendered class masks finds a robot placed
+// at a known spot, with distance and bearing close to the truth.
+#include "Sim2D/Camera/CameraRenderer.h"
+
+namespace cuefusion {
+namespace {
+
+TEST(ColorMapOnSim2D, FindsARobotAtAKnownPlace) {
+  sim2d::RenderScene scene;
+  sim2d::RenderRobot self;
+  self.id = 0;
+  scene.robots.push_back(self);
+  sim2d::RenderRobot other;
+  other.id = 1;
+  other.team = sim2d::TeamColor::red;
+  other.pose = {{2.0, 0.3}, 3.0};  // facing the camera
+  scene.robots.push_back(other);
+  sim2d::CameraRenderer renderer(scene);
+  sim2d::CameraView view;
+  view.robot_id = 0;
+  view.head_pitch_rad = 0.1;
+  view.info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  // Learn the colours from class masks of other frames: the robot elsewhere, other noise.
+  ColorTableLearner learner;
+  for (const auto& [x, y] : {std::pair{1.5, -0.4}, std::pair{2.6, 0.5}, std::pair{1.2, 0.2}}) {
+    sim2d::RenderScene training = scene;
+    training.robots[1].pose = {{x, y}, 2.5};
+    training.robots[1].team = x > 2 ? sim2d::TeamColor::blue : sim2d::TeamColor::red;
+    const sim2d::RenderedFrame f = renderer.render(training, view, true, 11);
+    learner.addBgr(f.bgr, f.class_mask);
+  }
+  const sim2d::RenderedFrame frame = renderer.render(scene, view, false, 3);
+
+  ColorMap module;
+  module.setTable(learner.learn({}));
+  CameraImage image;
+  image.bgr = frame.bgr;
+  CameraMatrix matrix;
+  matrix.camera_to_robot = cameraToRobot(view.kinematics, 0.0, 0.1);
+  matrix.valid = true;
+  module.image.bind(image);
+  module.camera_info.bind(view.info);
+  module.camera_matrix.bind(matrix);
+  ColorSegmentation seg;
+  ColorObstaclePercept percept;
+  module.update(seg);
+  module.update(percept);
+  ASSERT_TRUE(percept.image_processed);
+  ASSERT_EQ(percept.obstacles.size(), 1u);
+  EXPECT_NEAR(percept.obstacles[0].distance_m, std::hypot(2.0, 0.3), 0.25);
+  EXPECT_NEAR(percept.obstacles[0].bearing_rad, std::atan2(0.3, 2.0), 0.05);
+}
+
+}  // namespace
+}  // namespace cuefusion
