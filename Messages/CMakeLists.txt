@@ -20,3 +20,6 @@ add_library(cuefusion_messages STATIC ${converter_sources})
 add_dependencies(cuefusion_messages cuefusion_messages_gen)
 target_include_directories(cuefusion_messages SYSTEM PUBLIC ${out_dir})
 target_link_libraries(cuefusion_messages PUBLIC cuefusion_framework lcm::lcm)
+# lcm-gen's decode() reads the hash through an out-parameter; GCC 12 at -O2 cannot see it is
+# set before use (a false maybe-uninitialized in generated code).
+target_compile_options(cuefusion_messages PRIVATE -Wno-maybe-uninitialized)
