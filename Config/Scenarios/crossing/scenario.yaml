@@ -1,6 +1,5 @@
 # crossing: robot 0 crosses the field from its own goal area to the opponent's among five
-# randomly walking robots. Until the safe-navigation modules drive it, robot 0 walks straight
-# at its target (go_to_target), so collisions are expected and counted.
+# randomly walking robots, driven by its own cognition with the whole pipeline (modules.yaml).
 name: crossing
 description: robot 0 crosses the field among five random walkers
 seed: 1
@@ -17,9 +16,8 @@ robots:
   - id: 0
     team: red
     pose: [-3.9, 0.0, 0.0]
-    controller: {type: go_to_target, speed_mps: 0.25}
+    controller: {type: cognition}
     target: {x_m: 3.9, y_m: 0.0, radius_m: 0.3}
-    cognition: true
   - id: 1
     team: blue
     pose: [-1.5, 0.8, 1.2]
