@@ -1,5 +1,6 @@
 // Scheme VC: colour-table learning, segmentation, robot detection and degraded input.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -95,7 +96,8 @@ TEST(ColorTable, SavesAndLoadsIdenticallyAndRejectsBadFiles) {
   ColorTableLearner learner;
   learner.addBgr(bgr, classes);
   const ColorTable table = learner.learn({});
-  const auto dir = std::filesystem::temp_directory_path() / "cuefusion_color_table_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("cuefusion_color_table_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   table.save(dir / "map.bin");
   EXPECT_EQ(ColorTable::load(dir / "map.bin"), table);

@@ -1,6 +1,7 @@
 // Bootstrap-learning library: rendered sets, image-level scoring, CSV sets and window
 // evaluation (small image counts: the full protocol runs in `cuefusion experiment`).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -100,7 +101,9 @@ TEST(VisionEvaluation, RandomDrawsAreDeterministicSubsetsWithoutRepeats) {
 class CsvSetTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = std::filesystem::temp_directory_path() / "cuefusion_vision_csv_test";
+    dir = std::filesystem::temp_directory_path() /
+          ("cuefusion_vision_csv_test_" +
+           std::to_string(::getpid()));  // ctest runs tests in parallel
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir / "images");
   }

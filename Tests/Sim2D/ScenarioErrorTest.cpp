@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -23,7 +24,8 @@ predicates:
 
 /// Writes text as a scenario file and returns the ConfigError loading it raises.
 ConfigError loadError(const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "cuefusion_scenario_error_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("cuefusion_scenario_error_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / "scenario.yaml";
   std::ofstream(file) << text;
@@ -43,7 +45,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 TEST(ScenarioErrors, ValidFileLoadsWithDefaults) {
-  const auto dir = std::filesystem::temp_directory_path() / "cuefusion_scenario_valid_test";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("cuefusion_scenario_valid_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "scenario.yaml") << kValid;
   const ScenarioSettings s = loadScenarioFile(dir / "scenario.yaml");
