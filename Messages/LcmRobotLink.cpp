@@ -9,21 +9,27 @@ namespace cuefusion {
 
 LcmRobotServer::LcmRobotServer(lcm::LCM& lcm, Cognition& cognition, int robot_id)
     : lcm_(lcm), cognition_(cognition), robot_id_(robot_id) {
-  subscription_ = lcm_.subscribe(inputsChannel(robot_id), &LcmRobotServer::onInputs, this);
+  subscription_ = lcm_subscribe(lcm_.getUnderlyingLCM(), inputsChannel(robot_id).c_str(),
+                                &LcmRobotServer::onInputs, this);
 }
 
-LcmRobotServer::~LcmRobotServer() { lcm_.unsubscribe(subscription_); }
+LcmRobotServer::~LcmRobotServer() { lcm_unsubscribe(lcm_.getUnderlyingLCM(), subscription_); }
 
-void LcmRobotServer::onInputs(const lcm::ReceiveBuffer* /*buffer*/,
-                              const std::string& /*channel*/,
-                              const cuefusion_msgs::FrameInputs* message) {
-  if (message->robot_id != robot_id_) return;
-  if (!applyFrameInputs(*message, cognition_.blackboard())) ++bad_inputs_;
-  cognition_.runCycle();
-  const auto answer = makeWalkCommand(robot_id_, cognition_.blackboard());
-  lcm_.publish(walkChannel(robot_id_), &answer);
-  ++cycles_;
-  ++handled_;
+void LcmRobotServer::onInputs(const lcm_recv_buf_t* buffer, const char* /*channel*/,
+                              void* self) {
+  auto& server = *static_cast<LcmRobotServer*>(self);
+  cuefusion_msgs::FrameInputs message;
+  if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) {
+    ++server.bad_inputs_;
+    return;
+  }
+  if (message.robot_id != server.robot_id_) return;
+  if (!applyFrameInputs(message, server.cognition_.blackboard())) ++server.bad_inputs_;
+  server.cognition_.runCycle();
+  const auto answer = makeWalkCommand(server.robot_id_, server.cognition_.blackboard());
+  server.lcm_.publish(walkChannel(server.robot_id_), &answer);
+  ++server.cycles_;
+  ++server.handled_;
 }
 
 int LcmRobotServer::handle(int timeout_ms) {
@@ -33,14 +39,20 @@ int LcmRobotServer::handle(int timeout_ms) {
 }
 
 LcmRobotClient::LcmRobotClient(lcm::LCM& lcm, int robot_id) : lcm_(lcm), robot_id_(robot_id) {
-  subscription_ = lcm_.subscribe(walkChannel(robot_id), &LcmRobotClient::onWalk, this);
+  subscription_ = lcm_subscribe(lcm_.getUnderlyingLCM(), walkChannel(robot_id).c_str(),
+                                &LcmRobotClient::onWalk, this);
 }
 
-LcmRobotClient::~LcmRobotClient() { lcm_.unsubscribe(subscription_); }
+LcmRobotClient::~LcmRobotClient() { lcm_unsubscribe(lcm_.getUnderlyingLCM(), subscription_); }
 
-void LcmRobotClient::onWalk(const lcm::ReceiveBuffer* /*buffer*/, const std::string& /*channel*/,
-                            const cuefusion_msgs::WalkCommand* message) {
-  if (message->robot_id == robot_id_) last_ = *message;
+void LcmRobotClient::onWalk(const lcm_recv_buf_t* buffer, const char* /*channel*/, void* self) {
+  auto& client = *static_cast<LcmRobotClient*>(self);
+  cuefusion_msgs::WalkCommand message;
+  if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) {
+    ++client.bad_answers_;
+    return;
+  }
+  if (message.robot_id == client.robot_id_) client.last_ = message;
 }
 
 std::optional<cuefusion_msgs::WalkCommand> LcmRobotClient::exchange(

@@ -26,12 +26,13 @@ class LcmRobotServer {
   [[nodiscard]] long badInputs() const { return bad_inputs_; }
 
  private:
-  void onInputs(const lcm::ReceiveBuffer* buffer, const std::string& channel,
-                const cuefusion_msgs::FrameInputs* message);
+  // Subscribed through LCM's C API with a static trampoline: lcm-cpp 1.3.1's subscription
+  // templates read a wrong subscription object under AddressSanitizer (docs/architecture.md).
+  static void onInputs(const lcm_recv_buf_t* buffer, const char* channel, void* self);
   lcm::LCM& lcm_;
   Cognition& cognition_;
   int robot_id_;
-  lcm::Subscription* subscription_ = nullptr;
+  lcm_subscription_t* subscription_ = nullptr;
   long cycles_ = 0;
   long bad_inputs_ = 0;
   int handled_ = 0;
@@ -49,15 +50,17 @@ class LcmRobotClient {
   std::optional<cuefusion_msgs::WalkCommand> exchange(const cuefusion_msgs::FrameInputs& inputs,
                                                       int timeout_ms);
   [[nodiscard]] long timeouts() const { return timeouts_; }
+  /// Answers that did not decode as a WalkCommand.
+  [[nodiscard]] long badAnswers() const { return bad_answers_; }
 
  private:
-  void onWalk(const lcm::ReceiveBuffer* buffer, const std::string& channel,
-              const cuefusion_msgs::WalkCommand* message);
+  static void onWalk(const lcm_recv_buf_t* buffer, const char* channel, void* self);
   lcm::LCM& lcm_;
   int robot_id_;
-  lcm::Subscription* subscription_ = nullptr;
+  lcm_subscription_t* subscription_ = nullptr;
   std::optional<cuefusion_msgs::WalkCommand> last_;
   long timeouts_ = 0;
+  long bad_answers_ = 0;
 };
 
 }  // namespace cuefusion

@@ -40,9 +40,6 @@ if(TARGET test_scenarios)
   add_dependencies(test_scenarios cuefusion)
 endif()
 
-# LCM 1.3.1's typed subscription callback (a template in lcm-cpp-impl.hpp, instantiated where
-# we subscribe) casts its C user data in a way UBSan's vptr check rejects although delivery is
-# correct; only the files that subscribe opt out of that one check.
-# The same file decodes generated messages directly: see Messages/CMakeLists.txt.
+# This file decodes generated messages directly: see Messages/CMakeLists.txt.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/Messages/MessagesTest.cpp
-  PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr;-Wno-maybe-uninitialized")
+  PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

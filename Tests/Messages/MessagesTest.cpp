@@ -138,12 +138,14 @@ TEST(Messages, MissingLogIsAClearError) {
   EXPECT_THROW(CycleLogReader("/nonexistent/dir/log.lcmlog"), Error);
 }
 
-/// Collects WalkCommand messages delivered by LCM.
+/// Collects WalkCommand messages delivered by LCM (through the C API, as LcmRobotLink does).
 struct WalkReceiver {
   std::vector<cuefusion_msgs::WalkCommand> received;
-  void onWalk(const lcm::ReceiveBuffer* /*buffer*/, const std::string& /*channel*/,
-              const cuefusion_msgs::WalkCommand* message) {
-    received.push_back(*message);
+  static void onWalk(const lcm_recv_buf_t* buffer, const char* /*channel*/, void* self) {
+    cuefusion_msgs::WalkCommand message;
+    if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) >= 0) {
+      static_cast<WalkReceiver*>(self)->received.push_back(message);
+    }
   }
 };
 
@@ -151,7 +153,7 @@ TEST(Messages, WalkCommandOverMemq) {
   lcm::LCM lcm("memq://");
   ASSERT_TRUE(lcm.good());
   WalkReceiver receiver;
-  lcm.subscribe(walkChannel(2), &WalkReceiver::onWalk, &receiver);
+  lcm_subscribe(lcm.getUnderlyingLCM(), walkChannel(2).c_str(), &WalkReceiver::onWalk, &receiver);
   Blackboard b;
   b.get<WalkRequest>() = {0.2, -0.05, 0.4};
   b.get<HeadRequest>().yaw_rad = 0.5;
