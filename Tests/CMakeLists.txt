@@ -30,6 +30,7 @@ cuefusion_test(test_motion Motion "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_motion
 cuefusion_test(test_behavior Behavior cuefusion_behavior)
 cuefusion_test(test_infrastructure Infrastructure cuefusion_all)
 cuefusion_test(test_messages Messages cuefusion_messages)
+cuefusion_test(test_resources Resources cuefusion_all)
 cuefusion_test(test_scenarios Scenarios "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_app_common>")
 
 # Tests that run the command-line executable need it built first.
