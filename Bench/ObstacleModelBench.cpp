@@ -28,11 +28,13 @@ void BM_ObstacleModelCycle(benchmark::State& state) {
   model.setErrorModels(SchemeErrorModels::paperDefaults());
   FrameInfo frame;
   OdometryData odometry;
+  JointAngles joints;
   SonarObstaclePercept sonar;
   ColorObstaclePercept color;
   FeatureObstaclePercept features;
   model.frame.bind(frame);
   model.odometry.bind(odometry);
+  model.joints.bind(joints);
   model.sonar.bind(sonar);
   model.color.bind(color);
   model.features.bind(features);

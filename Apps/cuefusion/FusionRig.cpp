@@ -202,6 +202,7 @@ std::unique_ptr<ObstacleModel> FusionRig::makeObstacleModel(
   Blackboard& bb = sim_->cognition(0)->blackboard();
   model->frame.bind(bb.get<FrameInfo>());
   model->odometry.bind(bb.get<OdometryData>());
+  model->joints.bind(bb.get<JointAngles>());
   model->sonar.bind(bb.get<SonarObstaclePercept>());
   model->color.bind(bb.get<ColorObstaclePercept>());
   model->features.bind(bb.get<FeatureObstaclePercept>());

@@ -12,6 +12,7 @@ struct TrackedObstacle {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< x forward, y left
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
   Eigen::Matrix2d position_covariance = Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d velocity_covariance = Eigen::Matrix2d::Zero();  ///< of velocity_mps
   double distance_m = 0.0;
   double bearing_rad = 0.0;
   double last_seen_s = 0.0;
@@ -27,9 +28,10 @@ enum ObstacleScheme : unsigned { scheme_us = 1U, scheme_vc = 2U, scheme_vm = 4U 
 /// The obstacle model's tracks (kept across cycles by its provider).
 struct TrackedObstacles {
   std::vector<TrackedObstacle> obstacles;
-  int dropped_measurements = 0;  ///< bad measurements (NaN, negative distance) this cycle
-  long dropped_total = 0;        ///< ... since start-up
-  int temporal_corrections = 0;  ///< distances corrected by Eq. 4 this cycle
+  int dropped_measurements = 0;    ///< bad measurements (NaN, negative distance) this cycle
+  long dropped_total = 0;          ///< ... since start-up
+  int temporal_corrections = 0;    ///< distances corrected by Eq. 4 this cycle
+  int rejected_temporal_cues = 0;  ///< Eq. 4 pairs refused this cycle (noise parallax, gate)
 };
 
 CUEFUSION_PERSISTENT_REPRESENTATION(TrackedObstacles);

@@ -2,6 +2,9 @@
 // measurements counted, grouping of agreeing schemes, temporal correction of distances.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -18,6 +21,7 @@ class Harness {
     model.setErrorModels(SchemeErrorModels::paperDefaults());
     model.frame.bind(frame);
     model.odometry.bind(odometry);
+    model.joints.bind(joints);
     model.sonar.bind(sonar);
     model.color.bind(color);
     model.features.bind(features);
@@ -39,6 +43,7 @@ class Harness {
   ObstacleModel model;
   FrameInfo frame;
   OdometryData odometry;
+  JointAngles joints;
   SonarObstaclePercept sonar;
   ColorObstaclePercept color;
   FeatureObstaclePercept features;
@@ -192,6 +197,85 @@ TEST(ObstacleModel, TemporalCuesCorrectNoisyVmDistanceOfStillObstacle) {
   const double with = run(true);
   EXPECT_LT(with, 0.1);
   EXPECT_LT(with * 3.0, without);
+}
+
+TEST(ObstacleModel, TurningInPlaceWithStillObstacleCreatesNoVelocity) {
+  // The robot turns on the spot at 0.7 rad/s for 12 s; its body sways on a 5 cm circle and
+  // creeps forward at 8 cm/s (as a NAO turning in place does), and odometry overstates every
+  // rotation by 3 %. A still obstacle at (2.5, 0.8) is seen by VC and VM with the oracle's
+  // noise whenever it is within +-0.42 rad of the head, which follows it within its joint
+  // limit. The bearings' parallax is then mostly noise and odometry error: Eq. 4 must not turn
+  // it into a velocity (the phantom tracks of docs/results-navigation.md).
+  struct Outcome {
+    int reported = 0;
+    double max_speed = 0.0;
+    double max_significance = 0.0;  ///< |v| / (its std along the major axis)
+    double max_position_error = 0.0;
+  };
+  auto run = [](bool temporal) {
+    Harness h;
+    ObstacleModelParameters p;
+    p.temporal_cues = temporal;
+    h.model.setParameters(p);
+    // Error models that match the noise below (mean |error| = 0.8 std, at 2.6 m).
+    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
+    models[Scheme::vc].distance.coefficients = {0.8 * 0.15 * 2.6};
+    models[Scheme::vc].bearing->coefficients = {0.8 * 0.05};
+    models[Scheme::vm].distance.coefficients = {0.8 * 0.1 * 2.6};
+    models[Scheme::vm].bearing->coefficients = {0.8 * 0.03};
+    h.model.setErrorModels(models);
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const Eigen::Vector2d obstacle(2.5, 0.8);
+    double odometry_heading = 0.0;
+    Eigen::Vector2d odometry_position = Eigen::Vector2d::Zero();
+    Pose2D previous_truth;
+    Outcome outcome;
+    for (int i = 0; i < 360; ++i) {
+      const double t = h.frame.time_s;
+      Pose2D truth;
+      truth.rotation_rad = 0.7 * t;
+      truth.translation_m = Eigen::Vector2d(0.08 * t, 0.0) +
+                            0.05 * Eigen::Vector2d(std::cos(6.0 * t) - 1.0, std::sin(6.0 * t));
+      // Odometry integrates the true step with a 3 % rotation scale error.
+      const Pose2D step = relative(previous_truth, truth);
+      odometry_position += Eigen::Rotation2Dd(odometry_heading) * step.translation_m;
+      odometry_heading += 1.03 * step.rotation_rad;
+      previous_truth = truth;
+      h.odometry.pose.translation_m = odometry_position;
+      h.odometry.pose.rotation_rad = odometry_heading;
+      const Eigen::Vector2d rel = inverseTransformPoint(truth, obstacle);
+      const double bearing = std::atan2(rel.y(), rel.x());
+      h.joints.head_yaw_rad = std::clamp(bearing, -2.08, 2.08);
+      if (std::abs(bearing - h.joints.head_yaw_rad) < 0.42) {
+        h.color.obstacles.push_back(
+            Harness::seen(rel.norm() * (1.0 + 0.15 * unit(rng)), bearing + 0.05 * unit(rng)));
+        h.features.obstacles.push_back(
+            Harness::seen(rel.norm() * (1.0 + 0.1 * unit(rng)), bearing + 0.03 * unit(rng)));
+      }
+      h.cycle();
+      for (const auto& o : h.out.obstacles) {
+        ++outcome.reported;
+        const double speed = o.velocity_mps.norm();
+        const double speed_std = std::sqrt(std::max(
+            o.velocity_covariance.selfadjointView<Eigen::Lower>().eigenvalues().maxCoeff(), 1e-12));
+        outcome.max_speed = std::max(outcome.max_speed, speed);
+        outcome.max_significance = std::max(outcome.max_significance, speed / speed_std);
+        outcome.max_position_error =
+            std::max(outcome.max_position_error, (o.position_m - rel).norm());
+      }
+    }
+    return outcome;
+  };
+  const Outcome without = run(false);
+  const Outcome with = run(true);
+  EXPECT_GT(with.reported, 300);
+  EXPECT_LT(with.reported, 400) << "one track, no duplicates";
+  // The tracker's own velocity is noise the size of its std; Eq. 4 adds nothing to it.
+  EXPECT_LT(with.max_significance, 2.5) << "a still obstacle got a confident velocity";
+  EXPECT_LE(with.max_speed, without.max_speed + 0.02) << "the temporal cues made a velocity";
+  EXPECT_LT(with.max_speed, 0.4);
+  EXPECT_LT(with.max_position_error, 1.0);
 }
 
 }  // namespace

@@ -43,7 +43,10 @@ void ObstacleModel::addMeasurement(Scheme scheme, double distance_m, double bear
   } else {
     m.bearing_error_rad = cone_half_width_rad / std::sqrt(3.0);
   }
-  if (m.distance_m <= 0.0) m.distance_m = 1e-3;
+  if (!(m.distance_m >= params.min_distance_m)) {
+    ++dropped;
+    return;
+  }
   measurements_.push_back(m);
 }
 
@@ -97,15 +100,44 @@ ObstacleModel::CueVelocity ObstacleModel::cueVelocity(const Track& track) const 
     stp += w * (f.time_s - t_mean) * (f.position_m - p_mean);
   }
   if (!(stt > 0.0)) return cue;
-  const double std = std::sqrt(1.0 / stt);
+  const Eigen::Vector2d slope = stp / stt;
+  // The fixes share bearings (each pairs the current one with an older one), so their errors
+  // are correlated: the formal slope std (1 / sqrt(stt)) would claim far too much. The std
+  // comes from the residual scatter, with fixes within fix_decorrelation_s counted as one.
+  double residual = 0.0;
+  for (const auto& f : track.fixes) {
+    const double w = 1.0 / std::max(f.var_m2, 1e-8);
+    residual += w * (f.position_m - p_mean - slope * (f.time_s - t_mean)).squaredNorm();
+  }
+  const double n = static_cast<double>(track.fixes.size());
+  const double independent =
+      std::clamp(span / std::max(params.fix_decorrelation_s, 1e-3) + 1.0, 2.0, n);
+  // Reduced chi^2 of the line (2 axes): scatter beyond the claimed variances widens the std.
+  const double reduced_chi2 = std::max(1.0, residual / (2.0 * std::max(n - 2.0, 1.0)));
+  const double std = std::sqrt(reduced_chi2 / stt * (n / independent));
   // Keep the assumption until the fixes say more than it does.
   if (!(std < params.assumed_velocity_std_mps)) return cue;
-  cue.velocity_mps = Eigen::Rotation2Dd(-odometry->pose.rotation_rad) * (stp / stt);
-  if (cue.velocity_mps.norm() > params.max_speed_mps)
-    cue.velocity_mps *= params.max_speed_mps / cue.velocity_mps.norm();
+  // Implausible for a walking robot: the fixes are inconsistent (a wrong association, noise
+  // parallax); they are rejected, not clipped to a plausible speed.
+  if (slope.norm() > params.plausible_speed_mps + 2.0 * std) {
+    cue.implausible = true;
+    return cue;
+  }
+  cue.velocity_mps = Eigen::Rotation2Dd(-odometry->pose.rotation_rad) * slope;
   cue.std_mps = std;
   cue.estimated = true;
   return cue;
+}
+
+bool ObstacleModel::observable(const Eigen::Vector2d& position_m) const {
+  const double distance = position_m.norm();
+  const double bearing = std::atan2(position_m.y(), position_m.x());
+  const bool camera =
+      distance <= params.camera_range_m &&
+      std::abs(normalizeAngle(bearing - joints->head_yaw_rad)) <= params.camera_half_fov_rad;
+  const bool sonar =
+      distance <= params.sonar_range_m && std::abs(bearing) <= params.sonar_both_half_width_rad;
+  return camera || sonar;
 }
 
 double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double radial_std) {
@@ -117,6 +149,9 @@ double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double
   const double bearing_std = params.abs_error_to_std * m.bearing_error_rad;
   const CueVelocity velocity = cueVelocity(track);
   const Eigen::Vector2d predicted = track.filter.position();
+  const Eigen::Vector2d radial =
+      predicted.norm() > 1e-6 ? Eigen::Vector2d(predicted.normalized()) : Eigen::Vector2d::UnitX();
+  const double predicted_radial_var = radial.dot(track.filter.positionCovariance() * radial);
   double best_std = std::numeric_limits<double>::infinity();
   Triangulation best;
   for (const auto& previous : track.bearings) {
@@ -124,9 +159,18 @@ double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double
     const Eigen::Vector2d motion = velocity.velocity_mps * dt;
     const Triangulation t = triangulate(previous, current, motion, limits);
     if (!t.valid()) continue;
-    // The std comes from the geometry of the track's predicted position, not from the noisy
-    // bearings themselves: choosing and weighting by a noise-driven std would favour the pairs
-    // whose noise happens to enlarge the parallax, biasing distances short.
+    // The odometry's rotation between the two bearings is uncertain; the previous bearing
+    // carries that error once it is rotated into the current frame. While the robot turns,
+    // this and the bearing noise are most of the "parallax".
+    const double rotation =
+        std::abs(normalizeAngle(odometry->pose.rotation_rad - previous.odometry.rotation_rad));
+    const double rotation_std = params.odometry_noise_fraction * rotation;
+    const double motion_std = velocity.std_mps * dt;
+    const double parallax_std =
+        std::sqrt(2.0 * bearing_std * bearing_std + rotation_std * rotation_std);
+    // The geometry of the track's predicted position: choosing and weighting by a noise-driven
+    // std would favour the pairs whose noise happens to enlarge the parallax, biasing
+    // distances short.
     const Eigen::Vector2d predicted_odometry = transformPoint(odometry->pose, predicted);
     const Eigen::Vector2d previous_odometry =
         predicted_odometry - Eigen::Rotation2Dd(odometry->pose.rotation_rad) * motion;
@@ -135,10 +179,25 @@ double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double
         previous.odometry, std::atan2(seen_before.y(), seen_before.x()), previous.time_s};
     const BearingObservation expected_current{
         odometry->pose, std::atan2(predicted.y(), predicted.x()), frame->time_s};
-    const double std = triangulationDistanceStd(expected_previous, expected_current, motion,
-                                                bearing_std, velocity.std_mps * dt,
-                                                params.odometry_noise_fraction * t.baseline_m);
+    // Degenerate: the parallax the geometry gives (and the one measured) must stand out of
+    // its noise, else the triangulation is noise divided by noise.
+    const Triangulation expected = triangulate(expected_previous, expected_current, motion,
+                                               TriangulationLimits{0.0, 0.0, 1e9});
+    const double min_parallax = params.temporal_min_parallax_sigmas * parallax_std;
+    if (std::abs(t.parallax_rad) < min_parallax || std::abs(expected.parallax_rad) < min_parallax) {
+      ++rejected_cues_;
+      continue;
+    }
+    const double std = triangulationDistanceStd(
+        expected_previous, expected_current, motion, bearing_std, motion_std,
+        params.odometry_noise_fraction * t.baseline_m, rotation_std);
     if (!std::isfinite(std)) continue;
+    // Gate by the expected errors: the triangulated distance must agree with the track.
+    const double difference = t.distance_m - predicted.norm();
+    if (difference * difference > params.temporal_gate * (std * std + predicted_radial_var)) {
+      ++rejected_cues_;
+      continue;
+    }
     if (std < best_std) {
       best_std = std;
       best = t;
@@ -168,6 +227,12 @@ void ObstacleModel::bootstrapVelocity(Track& track) {
   // bootstrap interval (the fixes overlap, so more often would count them twice).
   if (frame->time_s - track.last_bootstrap_s < params.velocity_bootstrap_min_dt_s) return;
   const CueVelocity cue = cueVelocity(track);
+  if (cue.implausible) {
+    ++rejected_velocities_;
+    track.fixes.clear();
+    track.last_bootstrap_s = frame->time_s;
+    return;
+  }
   if (!cue.estimated) return;
   track.filter.updateVelocity(cue.velocity_mps,
                               Eigen::Matrix2d::Identity() * cue.std_mps * cue.std_mps);
@@ -183,6 +248,7 @@ void ObstacleModel::update(TrackedObstacles& out) {
   last_time_s_ = now;
   last_odometry_ = odometry->pose;
   temporal_corrections_ = 0;
+  rejected_cues_ = 0;
 
   // 1. Predict every track into this frame; drop stale ones.
   const ObstacleProcessNoise noise{params.acceleration_std_mps2, params.odometry_noise_fraction,
@@ -195,7 +261,14 @@ void ObstacleModel::update(TrackedObstacles& out) {
            now - track.bearings.front().time_s > params.temporal_history_s)
       track.bearings.pop_front();
   }
-  std::erase_if(tracks_, [&](const Track& t) { return now - t.last_seen_s > params.stale_time_s; });
+  // Tracks the sensors should see are dropped when unseen for stale_time_s; those outside
+  // every sensor's view (the head looks elsewhere) are predicted for unobserved_stale_time_s.
+  std::erase_if(tracks_, [&](const Track& t) {
+    const double unseen = now - t.last_seen_s;
+    if (unseen > params.unobserved_stale_time_s) return true;
+    if (t.updates < params.confirmed_updates && unseen > params.tentative_stale_time_s) return true;
+    return unseen > params.stale_time_s && observable(t.filter.position());
+  });
 
   // 2. This frame's measurements, grouped and fused (Eq. 3).
   int dropped = 0;
@@ -223,6 +296,15 @@ void ObstacleModel::update(TrackedObstacles& out) {
     track_of[g] = static_cast<int>(t);
     track_used[t] = true;
   }
+  // A group left over inside the gate of a track that already has one is that obstacle seen
+  // by a scheme whose measurement did not group with the others (a tail of its error): it
+  // updates that track too instead of starting a duplicate (which would be a phantom).
+  std::vector<bool> secondary(fused.size(), false);
+  for (const auto& [d2, g, t] : candidates) {
+    if (track_of[g] >= 0) continue;
+    track_of[g] = static_cast<int>(t);
+    secondary[g] = true;
+  }
 
   // 4. Update associated tracks (with temporal cues), start new ones for the rest.
   for (std::size_t g = 0; g < fused.size(); ++g) {
@@ -230,16 +312,19 @@ void ObstacleModel::update(TrackedObstacles& out) {
     double radial_std = params.abs_error_to_std * m.distance_error_m;
     if (track_of[g] >= 0) {
       Track& track = tracks_[static_cast<std::size_t>(track_of[g])];
-      radial_std = applyTemporalCue(track, m, radial_std);
-      bootstrapVelocity(track);
+      if (!secondary[g]) {
+        radial_std = applyTemporalCue(track, m, radial_std);
+        bootstrapVelocity(track);
+      }
       const double speed = track.filter.velocity().norm();
       track.filter.updatePosition(m.position(), measurementCovariance(m, radial_std, speed));
       track.filter.clampSpeed(params.max_speed_mps);
       track.last_seen_s = now;
       ++track.updates;
-      track.schemes = m.schemes;
+      track.schemes = secondary[g] ? track.schemes | m.schemes : m.schemes;
       track.distance_std_m = radial_std;
-      if (m.bearing_known) track.bearings.push_back({odometry->pose, m.vision_bearing_rad, now});
+      if (m.bearing_known && !secondary[g])
+        track.bearings.push_back({odometry->pose, m.vision_bearing_rad, now});
     } else if (static_cast<int>(tracks_.size()) < params.max_tracks) {
       Track track;
       track.id = next_id_++;
@@ -263,6 +348,7 @@ void ObstacleModel::update(TrackedObstacles& out) {
     o.position_m = track.filter.position();
     o.velocity_mps = track.filter.velocity();
     o.position_covariance = track.filter.positionCovariance();
+    o.velocity_covariance = track.filter.velocityCovariance();
     o.distance_m = o.position_m.norm();
     o.bearing_rad = std::atan2(o.position_m.y(), o.position_m.x());
     o.last_seen_s = track.last_seen_s;
@@ -276,6 +362,7 @@ void ObstacleModel::update(TrackedObstacles& out) {
   out.dropped_measurements = dropped;
   out.dropped_total += dropped;
   out.temporal_corrections = temporal_corrections_;
+  out.rejected_temporal_cues = rejected_cues_;
 }
 
 CUEFUSION_MODULE(ObstacleModel, "Modeling")

@@ -9,6 +9,7 @@
 #include "Modules/Modeling/Tracking/ObstacleKalmanFilter.h"
 #include "Modules/Modeling/Tracking/TemporalCue.h"
 #include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Infrastructure/OdometryData.h"
 #include "Representations/Modeling/TrackedObstacles.h"
 #include "Representations/Perception/ColorObstaclePercept.h"
@@ -20,10 +21,20 @@ namespace cuefusion {
 /// Parameters of ObstacleModel (see docs/fusion.md).
 struct ObstacleModelParameters {
   std::string error_models_file = "error_models.yaml";  ///< in Config/Learned/
-  double stale_time_s = 1.0;  ///< tracks not seen for this long are removed
+  double stale_time_s = 1.0;  ///< tracks not seen for this long while observable are removed
+  /// Tracks outside every sensor's view (camera turned away, beyond the sonar) are predicted
+  /// for this long before they are removed: the head sweep must not forget an obstacle.
+  double unobserved_stale_time_s = 4.0;
+  /// Tentative tracks (fewer than confirmed_updates updates) are removed after this long
+  /// unseen: one-off false positives must not live on as predicted phantoms.
+  double tentative_stale_time_s = 0.3;
+  int confirmed_updates = 5;
+  double camera_half_fov_rad = 0.42;  ///< horizontal, around the head yaw
+  double camera_range_m = 4.0;        ///< obstacles beyond are not expected to be seen
+  double sonar_range_m = 1.2;         ///< centre distance the sonar reliably sees within
   int max_tracks = 16;
   int min_updates = 2;                 ///< tracks are reported after this many updates
-  double acceleration_std_mps2 = 0.5;  ///< process noise of the constant-velocity model
+  double acceleration_std_mps2 = 0.2;  ///< process noise (walking NAOs accelerate gently)
   double odometry_noise_fraction = 0.05;
   double initial_velocity_std_mps = 0.3;
   double max_speed_mps = 1.0;                  ///< obstacles (walking robots) are not faster
@@ -35,10 +46,22 @@ struct ObstacleModelParameters {
   double sonar_cone_half_width_rad = 0.5236;   ///< one sensor's cone (60 deg)
   double sonar_both_half_width_rad = 0.9599;   ///< both sensors: the union of the cones
   double max_distance_m = 8.0;                 ///< plausible measurements only
-  bool temporal_cues = true;                   ///< Eq. 4 distance correction
-  double temporal_history_s = 3.0;             ///< how far back bearings are kept
+  /// Nearer than this after the bias is removed is inside the robot: dropped and counted (a
+  /// bias learned for another percept source must not put obstacles at the robot's centre).
+  double min_distance_m = 0.2;
+  bool temporal_cues = true;        ///< Eq. 4 distance correction
+  double temporal_history_s = 3.0;  ///< how far back bearings are kept
   double temporal_min_baseline_m = 0.1;
   double temporal_min_parallax_rad = 0.01;
+  /// A pair's parallax must exceed this many of its own std (bearing noise of both bearings and
+  /// the odometry's rotation error between them), else it is noise, not geometry.
+  double temporal_min_parallax_sigmas = 3.0;
+  /// Mahalanobis^2 gate (1 dof) of a triangulated distance against the track's prediction.
+  double temporal_gate = 6.63;
+  /// Fastest plausible obstacle (a walking NAO, with margin): faster bootstrapped velocities
+  /// are rejected, not clipped, and their fixes are discarded.
+  double plausible_speed_mps = 0.5;
+  double fix_decorrelation_s = 0.5;          ///< fixes closer in time than this count as one
   double velocity_bootstrap_min_dt_s = 0.5;  ///< span of corrected positions for a velocity
   double assumed_velocity_std_mps = 0.02;    ///< Eq. 4 before the velocity is bootstrapped
   double fusion_weight_exponent = 2.0;       ///< Eq. 3 weights ~ 1/error^this (1: paper's wording)
@@ -46,6 +69,12 @@ struct ObstacleModelParameters {
   void visit(V& v) {
     v("error_models_file", error_models_file);
     v("stale_time_s", stale_time_s);
+    v("unobserved_stale_time_s", unobserved_stale_time_s);
+    v("tentative_stale_time_s", tentative_stale_time_s);
+    v("confirmed_updates", confirmed_updates);
+    v("camera_half_fov_rad", camera_half_fov_rad);
+    v("camera_range_m", camera_range_m);
+    v("sonar_range_m", sonar_range_m);
     v("max_tracks", max_tracks);
     v("min_updates", min_updates);
     v("acceleration_std_mps2", acceleration_std_mps2);
@@ -60,10 +89,15 @@ struct ObstacleModelParameters {
     v("sonar_cone_half_width_rad", sonar_cone_half_width_rad);
     v("sonar_both_half_width_rad", sonar_both_half_width_rad);
     v("max_distance_m", max_distance_m);
+    v("min_distance_m", min_distance_m);
     v("temporal_cues", temporal_cues);
     v("temporal_history_s", temporal_history_s);
     v("temporal_min_baseline_m", temporal_min_baseline_m);
     v("temporal_min_parallax_rad", temporal_min_parallax_rad);
+    v("temporal_min_parallax_sigmas", temporal_min_parallax_sigmas);
+    v("temporal_gate", temporal_gate);
+    v("plausible_speed_mps", plausible_speed_mps);
+    v("fix_decorrelation_s", fix_decorrelation_s);
     v("velocity_bootstrap_min_dt_s", velocity_bootstrap_min_dt_s);
     v("assumed_velocity_std_mps", assumed_velocity_std_mps);
     v("fusion_weight_exponent", fusion_weight_exponent);
@@ -77,6 +111,7 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
  public:
   Requires<FrameInfo> frame{this};
   Requires<OdometryData> odometry{this};
+  Requires<JointAngles> joints{this};
   Requires<SonarObstaclePercept> sonar{this};
   Requires<ColorObstaclePercept> color{this};
   Requires<FeatureObstaclePercept> features{this};
@@ -93,6 +128,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   [[nodiscard]] const std::vector<SchemeMeasurement>& lastMeasurements() const {
     return measurements_;
   }
+  /// Bootstrapped velocities rejected as implausible since start-up.
+  [[nodiscard]] long rejectedVelocities() const { return rejected_velocities_; }
 
  private:
   /// A position whose distance came from Eq. 4, in the odometry frame.
@@ -107,6 +144,7 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
     Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
     double std_mps = 0.0;
     bool estimated = false;
+    bool implausible = false;  ///< the fixes gave a speed no walking robot has
   };
 
   /// One obstacle's filter and the history the temporal cues need.
@@ -133,6 +171,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   /// Replaces the distance by Eq. 4's when that is more certain; returns the radial std used.
   double applyTemporalCue(Track& track, FusedMeasurement& m, double radial_std);
   void bootstrapVelocity(Track& track);
+  /// Whether a track at this robot-frame position should be seen by a camera or the sonar.
+  [[nodiscard]] bool observable(const Eigen::Vector2d& position_m) const;
   [[nodiscard]] CueVelocity cueVelocity(const Track& track) const;
 
   SchemeErrorModels models_ = SchemeErrorModels::paperDefaults();
@@ -143,6 +183,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   std::optional<double> last_time_s_;
   double robot_speed_mps_ = 0.0;
   int temporal_corrections_ = 0;
+  int rejected_cues_ = 0;
+  long rejected_velocities_ = 0;
 };
 
 }  // namespace cuefusion

@@ -85,7 +85,8 @@ Triangulation triangulate(const BearingObservation& previous, const BearingObser
 double triangulationDistanceStd(const BearingObservation& previous,
                                 const BearingObservation& current,
                                 const Eigen::Vector2d& obstacle_motion_m, double bearing_std_rad,
-                                double motion_std_m, double baseline_std_m) {
+                                double motion_std_m, double baseline_std_m,
+                                double rotation_std_rad) {
   const MotionFrame f = motionFrame(previous, current, obstacle_motion_m);
   const double x = -f.motion.x();
   const double y = f.motion.y();
@@ -100,9 +101,11 @@ double triangulationDistanceStd(const BearingObservation& previous,
   const double d_b = std::sin(f.theta_previous) / denominator;
   const double d_x = d_b;
   const double d_y = std::cos(f.theta_previous) / denominator;
-  const double var = (d_th1 * d_th1 + d_th2 * d_th2) * bearing_std_rad * bearing_std_rad +
-                     (d_x * d_x + d_y * d_y) * motion_std_m * motion_std_m +
-                     d_b * d_b * baseline_std_m * baseline_std_m;
+  const double var =
+      d_th1 * d_th1 * (bearing_std_rad * bearing_std_rad + rotation_std_rad * rotation_std_rad) +
+      d_th2 * d_th2 * bearing_std_rad * bearing_std_rad +
+      (d_x * d_x + d_y * d_y) * motion_std_m * motion_std_m +
+      d_b * d_b * baseline_std_m * baseline_std_m;
   return std::sqrt(var);
 }
 

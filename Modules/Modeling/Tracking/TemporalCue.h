@@ -54,10 +54,13 @@ Triangulation triangulate(const BearingObservation& previous, const BearingObser
                           const TriangulationLimits& limits = {});
 
 /// Standard deviation of a triangulated distance from the bearing std of each observation,
-/// the std of the obstacle motion (per axis) and of the baseline (first-order propagation).
+/// the std of the obstacle motion (per axis), of the baseline and of the odometry's rotation
+/// between the two observations (it adds to the previous bearing once that is rotated into the
+/// current frame); first-order propagation.
 double triangulationDistanceStd(const BearingObservation& previous,
                                 const BearingObservation& current,
                                 const Eigen::Vector2d& obstacle_motion_m, double bearing_std_rad,
-                                double motion_std_m, double baseline_std_m);
+                                double motion_std_m, double baseline_std_m,
+                                double rotation_std_rad = 0.0);
 
 }  // namespace cuefusion
