@@ -6,9 +6,10 @@ uncertainty_sigmas: 1.0  # times the covariance's major-axis std dev
 max_uncertainty_inflation_m: 0.25  # cap for very uncertain tracks
 approach_time_s: 0.8  # inflation = closing speed * this
 max_obstacle_speed_mps: 0.4  # track velocities are clipped to this (robots walk)
+velocity_sigmas: 1.0  # |v| reduced by this many of its std (a velocity within noise is none)
 prediction_time_s: 3.0  # a moving obstacle blocks its path up to this far ahead
 prediction_step_s: 0.4  # sampling of that swept path
-min_track_updates: 3  # younger tracks are ignored (one-off false echoes)
+min_track_updates: 5  # younger tracks are ignored (one-off false echoes; ObstacleModel confirms at 5)
 slow_down_distance_m: 0.3  # attraction shrinks linearly inside this
 arrival_distance_m: 0.04  # no translation nearer than this
 influence_clearance_m: 0.5  # repulsion acts while the clearance is below this

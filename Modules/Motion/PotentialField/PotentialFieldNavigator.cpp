@@ -20,7 +20,8 @@ bool young(const FieldObstacle& o, const PotentialFieldParameters& p) {
 }
 
 bool finite(const FieldObstacle& o) {
-  return o.position_m.allFinite() && o.velocity_mps.allFinite() && o.covariance.allFinite();
+  return o.position_m.allFinite() && o.velocity_mps.allFinite() && o.covariance.allFinite() &&
+         o.velocity_covariance.allFinite();
 }
 
 /// Standard deviation along the covariance's major axis.
@@ -91,12 +92,19 @@ std::vector<PotentialFieldNavigator::Disc> PotentialFieldNavigator::makeDiscs(
         distance > 1e-6 ? Eigen::Vector2d(o.position_m / distance) : Eigen::Vector2d::UnitX();
     const double inflation = std::min(p.max_uncertainty_inflation_m,
                                       p.uncertainty_sigmas * majorAxisSigma(o.covariance));
-    // Noisy track velocities are clipped to what a walking robot can do.
-    const double speed = o.velocity_mps.norm();
-    const Eigen::Vector2d velocity =
-        speed > p.max_obstacle_speed_mps
-            ? Eigen::Vector2d(o.velocity_mps * (p.max_obstacle_speed_mps / speed))
-            : o.velocity_mps;
+    // Noisy track velocities: only the part that stands out of the std counts, and that is
+    // clipped to what a walking robot can do.
+    const double raw_speed = o.velocity_mps.norm();
+    double speed = raw_speed;
+    if (raw_speed > 1e-9) {
+      const Eigen::Vector2d along = o.velocity_mps / raw_speed;
+      const double std = std::sqrt(std::max(0.0, along.dot(o.velocity_covariance * along)));
+      speed = std::max(0.0, raw_speed - p.velocity_sigmas * std);
+    }
+    speed = std::min(speed, p.max_obstacle_speed_mps);
+    const Eigen::Vector2d velocity = raw_speed > 1e-9
+                                         ? Eigen::Vector2d(o.velocity_mps * (speed / raw_speed))
+                                         : Eigen::Vector2d::Zero();
     // Only the obstacle's own approach counts: the robot's motion is what the field steers.
     const double closing = std::max(0.0, -velocity.dot(towards));
     const double base = p.robot_radius_m + p.clearance_margin_m + p.obstacle_radius_m + inflation;

@@ -17,8 +17,9 @@ namespace cuefusion {
 struct FieldObstacle {
   int id = 0;
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
-  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  ///< over ground, robot axes
-  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();    ///< of position_m
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();         ///< over ground, robot axes
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();           ///< of position_m
+  Eigen::Matrix2d velocity_covariance = Eigen::Matrix2d::Zero();  ///< of velocity_mps
   int updates = 1000;  ///< measurements merged into the track (young tracks may be phantoms)
 };
 

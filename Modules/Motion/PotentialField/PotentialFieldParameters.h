@@ -14,9 +14,12 @@ struct PotentialFieldParameters {
   double max_uncertainty_inflation_m = 0.25;  ///< cap for very uncertain tracks
   double approach_time_s = 0.8;               ///< inflation = closing speed * this
   double max_obstacle_speed_mps = 0.4;  ///< track velocities are clipped to this (robots walk)
-  double prediction_time_s = 3.0;       ///< a moving obstacle blocks its path up to this far ahead
-  double prediction_step_s = 0.4;       ///< sampling of that swept path
-  int min_track_updates = 3;            ///< younger tracks are ignored (one-off false echoes)
+  /// A track's velocity counts only by how far it stands out of its std: |v| is reduced by
+  /// this many std (along v); a velocity within that of zero is treated as a still obstacle.
+  double velocity_sigmas = 1.0;
+  double prediction_time_s = 3.0;  ///< a moving obstacle blocks its path up to this far ahead
+  double prediction_step_s = 0.4;  ///< sampling of that swept path
+  int min_track_updates = 5;       ///< younger tracks are ignored (one-off false echoes)
   // Attraction and repulsion.
   double slow_down_distance_m = 0.3;   ///< attraction shrinks linearly inside this
   double arrival_distance_m = 0.04;    ///< no translation nearer than this
@@ -53,6 +56,7 @@ struct PotentialFieldParameters {
     v("max_uncertainty_inflation_m", max_uncertainty_inflation_m);
     v("approach_time_s", approach_time_s);
     v("max_obstacle_speed_mps", max_obstacle_speed_mps);
+    v("velocity_sigmas", velocity_sigmas);
     v("prediction_time_s", prediction_time_s);
     v("prediction_step_s", prediction_step_s);
     v("min_track_updates", min_track_updates);

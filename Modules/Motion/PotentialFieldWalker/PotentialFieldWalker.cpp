@@ -10,8 +10,8 @@ void PotentialFieldWalker::update(WalkRequest& out) {
   last_step_ = NavigationStep{};
   field_obstacles_.clear();
   for (const auto& o : obstacles->obstacles)
-    field_obstacles_.push_back(
-        {o.id, o.position_m, o.velocity_mps, o.position_covariance, o.updates});
+    field_obstacles_.push_back({o.id, o.position_m, o.velocity_mps, o.position_covariance,
+                                o.velocity_covariance, o.updates});
   if (motion->mode != MotionRequest::Mode::walk_to_target) {
     // Standing is not an excuse to be walked into: back off from what comes too close.
     navigator_.resetProgress();
