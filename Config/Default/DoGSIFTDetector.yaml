@@ -1,7 +1,11 @@
 # SIFT baseline: OpenCV's full DoG + SIFT with the same database format and classifier.
 database: dog_sift_database.bin
 match_threshold: 0          # 0: the threshold learned with the database
-obstacle_height_m: 0.58
+location:
+  obstacle_height_m: 0.58            # NAO height
+  max_distance_disagreement: 1.8     # voted box: ground vs height distance ratio (else rejected)
+  max_distance_m: 8.0                # farther locations are rejected
+  require_votes: true               # groups without votes are not located
 grouping:
   link_px: 16.0
   link_factor: 1.5

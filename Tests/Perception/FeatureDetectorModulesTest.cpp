@@ -28,8 +28,8 @@ std::vector<LabelledImage> trainingImages() {
     cv::Mat grey = features::test::makeBackground(100 + i);
     const cv::Rect box =
         features::test::pasteObject(grey, 40 + 90 * i, 60 + 20 * (i % 3), 0.9 + 0.05 * i);
-    images.push_back({features::test::toBgr(grey), {box}});
-    images.push_back({features::test::toBgr(features::test::makeBackground(200 + i)), {}});
+    images.push_back({features::test::toBgr(grey), {box}, {}});
+    images.push_back({features::test::toBgr(features::test::makeBackground(200 + i)), {}, {}});
   }
   return images;
 }
@@ -50,6 +50,11 @@ struct Scene {
 
 template <class M>
 void bindInputs(M& module, const Scene& scene) {
+  // The pasted texture is not a 0.58 m robot standing on the ground, so the ground-point and
+  // known-height distances of its box cannot agree: this test is about where it is found.
+  auto parameters = module.parameters();
+  parameters.location.max_distance_disagreement = 1e9;
+  module.setParameters(parameters);
   module.image.bind(scene.image);
   module.info.bind(scene.info);
   module.camera.bind(scene.camera);

@@ -17,13 +17,13 @@ namespace cuefusion {
 struct DoGSIFTDetectorParameters {
   std::string database = "dog_sift_database.bin";  ///< in Config/Learned/
   int match_threshold = 0;                         ///< 0: the threshold learned with the database
-  double obstacle_height_m = 0.58;  ///< NAO height, for the distance from the box height
+  features::LocationParameters location;           ///< distance and bearing of a group
   features::GroupingParameters grouping;
   template <class V>
   void visit(V& v) {
     v("database", database);
     v("match_threshold", match_threshold);
-    v("obstacle_height_m", obstacle_height_m);
+    v("location", location);
     v("grouping", grouping);
   }
 };

@@ -14,19 +14,40 @@ bool inside(const cv::KeyPoint& keypoint, const cv::Rect& box, int margin) {
 }  // namespace
 
 void splitFeatures(const FeatureSet& features, const std::vector<cv::Rect>& obstacles,
-                   int background_margin_px, cv::Mat& obstacle, cv::Mat& background) {
+                   int background_margin_px, cv::Mat& obstacle, cv::Mat& background,
+                   std::vector<FeatureVote>* votes, cv::Size image_size,
+                   const std::vector<bool>* whole) {
   obstacle.release();
   background.release();
+  if (votes) votes->clear();
   for (int i = 0; i < features.size(); ++i) {
-    bool in_box = false;
+    const cv::Rect* first_box = nullptr;
+    bool first_whole = true;
     bool near_box = false;
-    for (const cv::Rect& box : obstacles) {
-      in_box = in_box || inside(features.keypoints[i], box, 0);
+    for (std::size_t b = 0; b < obstacles.size(); ++b) {
+      const cv::Rect& box = obstacles[b];
+      if (!first_box && inside(features.keypoints[i], box, 0)) {
+        first_box = &box;
+        first_whole = !whole || b >= whole->size() || (*whole)[b];
+      }
       near_box = near_box || inside(features.keypoints[i], box, background_margin_px);
     }
-    if (in_box)
+    if (first_box) {
       obstacle.push_back(features.descriptors.row(i));
-    else if (!near_box)
+      if (!votes) continue;
+      const cv::Rect& b = *first_box;
+      const cv::KeyPoint& k = features.keypoints[i];
+      const bool cut = b.x <= 0 || b.y <= 0 || b.x + b.width >= image_size.width ||
+                       b.y + b.height >= image_size.height;
+      FeatureVote v;
+      if (!cut && first_whole && k.size > 0.f) {
+        v.dx = (static_cast<float>(b.x) + 0.5f * static_cast<float>(b.width) - k.pt.x) / k.size;
+        v.dy = (static_cast<float>(b.y + b.height) - k.pt.y) / k.size;
+        v.height = static_cast<float>(b.height) / k.size;
+        v.width = static_cast<float>(b.width) / k.size;
+      }
+      votes->push_back(v);
+    } else if (!near_box)
       background.push_back(features.descriptors.row(i));
   }
 }
@@ -60,11 +81,12 @@ DescriptorDatabase trainDescriptorDatabase(FeatureExtractor& extractor,
     ++local.images;
     const FeatureSet features = extractor.extract(grey);
     cv::Mat obstacle, background;
+    std::vector<FeatureVote> votes;
     splitFeatures(features, labelled.obstacles, parameters.background_margin_px, obstacle,
-                  background);
+                  background, &votes, grey.size(), &labelled.whole);
     local.obstacle_features += obstacle.rows;
     local.background_features += background.rows;
-    database.add(obstacle, FeatureLabel::obstacle);
+    database.add(obstacle, FeatureLabel::obstacle, &votes);
     database.add(background, FeatureLabel::background);
     collectBoxPairs(features.keypoints, labelled.obstacles, parameters.grouping,
                     parameters.min_calibration_matches, pairs);

@@ -17,6 +17,9 @@ namespace cuefusion::features {
 struct LabelledImage {
   cv::Mat image;
   std::vector<cv::Rect> obstacles;
+  /// Per box, whether it shows the whole obstacle (not occluded); empty: every box that does
+  /// not touch the image border. Only whole boxes give features votes (FeatureVote).
+  std::vector<bool> whole;
 };
 
 /// How a database is built.
@@ -36,9 +39,13 @@ struct DatabaseTrainingReport {
   int duplicates_removed = 0;
 };
 
-/// The features of one labelled image split into obstacle and background descriptors.
+/// The features of one labelled image split into obstacle and background descriptors; each
+/// obstacle feature's vote (where its box is, in units of its size) if asked — invalid when the
+/// box touches the image border (`image_size`) or is not whole (`whole`, per box, if given).
 void splitFeatures(const FeatureSet& features, const std::vector<cv::Rect>& obstacles,
-                   int background_margin_px, cv::Mat& obstacle, cv::Mat& background);
+                   int background_margin_px, cv::Mat& obstacle, cv::Mat& background,
+                   std::vector<FeatureVote>* votes = nullptr, cv::Size image_size = {},
+                   const std::vector<bool>* whole = nullptr);
 
 /// Builds a database with `extractor` (its kind and parameters are stored in it).
 DescriptorDatabase trainDescriptorDatabase(FeatureExtractor& extractor,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "Framework/Error.h"
@@ -12,42 +13,90 @@ namespace cuefusion::features {
 
 namespace {
 constexpr char kMagic[] = "CFDESCDB";
-constexpr std::uint32_t kVersion = 1;
-constexpr int kBlockRows = 256;  // query rows per batchDistance call (bounds memory)
+constexpr std::uint32_t kVersion = 2;  // 2: match rule and per-row obstacle votes
+constexpr int kBlockRows = 256;        // query rows per batchDistance call (bounds memory)
 }  // namespace
 
-void DescriptorDatabase::add(const cv::Mat& descriptors, FeatureLabel label) {
+FeatureLabel labelOf(const NearestPair& nearest, const MatchRule& rule) {
+  if (!(nearest.obstacle_distance < rule.ratio * nearest.background_distance))
+    return FeatureLabel::background;
+  if (rule.max_distance > 0.0 && nearest.obstacle_distance > rule.max_distance)
+    return FeatureLabel::background;
+  return FeatureLabel::obstacle;
+}
+
+void DescriptorDatabase::reindex() {
+  for (int c = 0; c < 2; ++c) {
+    class_rows_[c].release();
+    class_index_[c].clear();
+  }
+  for (int i = 0; i < size(); ++i) {
+    const int c = labels_[static_cast<std::size_t>(i)] == FeatureLabel::obstacle ? 1 : 0;
+    class_rows_[c].push_back(descriptors_.row(i));
+    class_index_[c].push_back(i);
+  }
+}
+
+void DescriptorDatabase::add(const cv::Mat& descriptors, FeatureLabel label,
+                             const std::vector<FeatureVote>* votes) {
   if (descriptors.empty()) return;
+  if (votes && votes->size() != static_cast<std::size_t>(descriptors.rows))
+    throw Error("DescriptorDatabase::add: " + std::to_string(votes->size()) + " votes for " +
+                std::to_string(descriptors.rows) + " descriptors");
   if (descriptors.cols != kSiftDescriptorLength || descriptors.type() != CV_32F)
     throw Error("DescriptorDatabase::add: expected CV_32F rows of 128, got " +
                 std::to_string(descriptors.cols) + " columns of type " +
                 std::to_string(descriptors.type()));
   descriptors_.push_back(descriptors);
   labels_.insert(labels_.end(), static_cast<std::size_t>(descriptors.rows), label);
+  if (votes)
+    votes_.insert(votes_.end(), votes->begin(), votes->end());
+  else
+    votes_.insert(votes_.end(), static_cast<std::size_t>(descriptors.rows), FeatureVote{});
+  reindex();
 }
 
 int DescriptorDatabase::count(FeatureLabel label) const {
   return static_cast<int>(std::count(labels_.begin(), labels_.end(), label));
 }
 
-void DescriptorDatabase::classify(const cv::Mat& queries, std::vector<FeatureLabel>& labels,
-                                  std::vector<float>* distances) const {
+void DescriptorDatabase::nearest(const cv::Mat& queries, std::vector<NearestPair>& out) const {
   const int n = queries.rows;
-  labels.assign(static_cast<std::size_t>(n), FeatureLabel::background);
-  if (distances)
-    distances->assign(static_cast<std::size_t>(n), std::numeric_limits<float>::infinity());
+  out.assign(static_cast<std::size_t>(n), NearestPair{});
   if (n == 0 || empty() || queries.cols != kSiftDescriptorLength || queries.type() != CV_32F)
     return;
   cv::Mat dist, index;
-  for (int begin = 0; begin < n; begin += kBlockRows) {
-    const int end = std::min(n, begin + kBlockRows);
-    cv::batchDistance(queries.rowRange(begin, end), descriptors_, dist, CV_32F, index, cv::NORM_L2,
-                      1);
-    for (int i = begin; i < end; ++i) {
-      const int nearest = index.at<int>(i - begin, 0);
-      if (nearest >= 0) labels[i] = labels_[nearest];
-      if (distances) (*distances)[i] = dist.at<float>(i - begin, 0);
+  for (int c = 0; c < 2; ++c) {
+    if (class_rows_[c].empty()) continue;
+    for (int begin = 0; begin < n; begin += kBlockRows) {
+      const int end = std::min(n, begin + kBlockRows);
+      cv::batchDistance(queries.rowRange(begin, end), class_rows_[c], dist, CV_32F, index,
+                        cv::NORM_L2, 1);
+      for (int i = begin; i < end; ++i) {
+        const int k = index.at<int>(i - begin, 0);
+        if (k < 0) continue;
+        NearestPair& p = out[static_cast<std::size_t>(i)];
+        if (c == 1) {
+          p.obstacle_distance = dist.at<float>(i - begin, 0);
+          p.obstacle_row = class_index_[1][static_cast<std::size_t>(k)];
+        } else {
+          p.background_distance = dist.at<float>(i - begin, 0);
+        }
+      }
     }
+  }
+}
+
+void DescriptorDatabase::classify(const cv::Mat& queries, std::vector<FeatureLabel>& labels,
+                                  std::vector<float>* distances) const {
+  std::vector<NearestPair> pairs;
+  nearest(queries, pairs);
+  labels.resize(pairs.size());
+  if (distances) distances->resize(pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    labels[i] = labelOf(pairs[i], rule);
+    if (distances)
+      (*distances)[i] = std::min(pairs[i].obstacle_distance, pairs[i].background_distance);
   }
 }
 
@@ -96,6 +145,7 @@ int DescriptorDatabase::removeNearDuplicates(double ratio) {
   }
   cv::Mat descriptors;
   std::vector<FeatureLabel> labels;
+  std::vector<FeatureVote> votes;
   int removed = 0;
   for (int i = 0; i < size(); ++i) {
     if (!keep[i]) {
@@ -104,9 +154,12 @@ int DescriptorDatabase::removeNearDuplicates(double ratio) {
     }
     descriptors.push_back(descriptors_.row(i));
     labels.push_back(labels_[i]);
+    votes.push_back(votes_[static_cast<std::size_t>(i)]);
   }
   descriptors_ = descriptors;
   labels_ = std::move(labels);
+  votes_ = std::move(votes);
+  reindex();
   return removed;
 }
 
@@ -122,6 +175,8 @@ void DescriptorDatabase::save(const std::filesystem::path& file) const {
   out.put(calibration.center_x_offset);
   out.put(calibration.bottom_offset);
   out.put(static_cast<std::int32_t>(calibration.samples));
+  out.put(rule.ratio);
+  out.put(rule.max_distance);
   out.putString(kind);
   out.putString(extractor_yaml);
   for (int i = 0; i < size(); ++i) {
@@ -129,6 +184,11 @@ void DescriptorDatabase::save(const std::filesystem::path& file) const {
     const float* row = descriptors_.ptr<float>(i);
     for (int k = 0; k < kSiftDescriptorLength; ++k)
       out.put(cv::saturate_cast<std::uint8_t>(row[k]));
+    const FeatureVote& v = votes_[static_cast<std::size_t>(i)];
+    out.put(v.dx);
+    out.put(v.dy);
+    out.put(v.height);
+    out.put(v.width);
   }
   out.writeWithChecksum(file.string());
 }
@@ -149,15 +209,21 @@ DescriptorDatabase DescriptorDatabase::load(const std::filesystem::path& file) {
   db.calibration.center_x_offset = in.get<double>("calibration");
   db.calibration.bottom_offset = in.get<double>("calibration");
   db.calibration.samples = in.get<std::int32_t>("calibration");
+  db.rule.ratio = in.get<double>("match rule");
+  db.rule.max_distance = in.get<double>("match rule");
+  if (!(db.rule.ratio > 0.0) || !std::isfinite(db.rule.max_distance))
+    throw in.error("match rule ratio " + std::to_string(db.rule.ratio) + ", max distance " +
+                   std::to_string(db.rule.max_distance));
   db.kind = in.getString("kind");
   db.extractor_yaml = in.getString("extractor parameters");
   if (db.match_threshold < 1)
     throw in.error("match_threshold " + std::to_string(db.match_threshold) + " < 1");
-  const std::size_t record = 1 + kSiftDescriptorLength;
+  const std::size_t record = 1 + kSiftDescriptorLength + 4 * sizeof(float);
   const std::uint8_t* data = in.getBytes(static_cast<std::size_t>(count) * record, "descriptors");
   in.expectEnd();
   db.descriptors_.create(static_cast<int>(count), kSiftDescriptorLength, CV_32F);
   db.labels_.resize(count);
+  db.votes_.resize(count);
   for (std::uint32_t i = 0; i < count; ++i) {
     const std::uint8_t* r = data + i * record;
     if (r[0] > 1)
@@ -165,7 +231,13 @@ DescriptorDatabase DescriptorDatabase::load(const std::filesystem::path& file) {
     db.labels_[i] = static_cast<FeatureLabel>(r[0]);
     float* row = db.descriptors_.ptr<float>(static_cast<int>(i));
     for (int k = 0; k < kSiftDescriptorLength; ++k) row[k] = r[1 + k];
+    FeatureVote& v = db.votes_[i];
+    std::memcpy(&v.dx, r + 1 + kSiftDescriptorLength, sizeof(float));
+    std::memcpy(&v.dy, r + 1 + kSiftDescriptorLength + sizeof(float), sizeof(float));
+    std::memcpy(&v.height, r + 1 + kSiftDescriptorLength + 2 * sizeof(float), sizeof(float));
+    std::memcpy(&v.width, r + 1 + kSiftDescriptorLength + 3 * sizeof(float), sizeof(float));
   }
+  db.reindex();
   return db;
 }
 

@@ -4,7 +4,7 @@ namespace cuefusion::features {
 
 void runDetector(FeatureObstacleDetector* detector, const CameraImage& image,
                  const CameraInfo& info, const CameraMatrix& camera, int threshold_override,
-                 double obstacle_height_m, FeatureObstaclePercept& out,
+                 const LocationParameters& location, FeatureObstaclePercept& out,
                  DetectorCounters& counters) {
   ++counters.frames;
   if (!detector || detector->database().empty()) {
@@ -19,7 +19,7 @@ void runDetector(FeatureObstacleDetector* detector, const CameraImage& image,
   out.features = detection.features.size();
   out.obstacle_matches = detection.obstacleMatches();
   addObstacles(detection.groups, detection.threshold, detector->database().calibration, camera,
-               info, obstacle_height_m, out, counters);
+               info, location, out, counters);
 }
 
 }  // namespace cuefusion::features

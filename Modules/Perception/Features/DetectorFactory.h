@@ -36,6 +36,7 @@ std::unique_ptr<FeatureObstacleDetector> makeDetector(DescriptorDatabase databas
 /// One cycle of a descriptor-database detector: a valid percept whatever the input.
 void runDetector(FeatureObstacleDetector* detector, const CameraImage& image,
                  const CameraInfo& info, const CameraMatrix& camera, int threshold_override,
-                 double obstacle_height_m, FeatureObstaclePercept& out, DetectorCounters& counters);
+                 const LocationParameters& location, FeatureObstaclePercept& out,
+                 DetectorCounters& counters);
 
 }  // namespace cuefusion::features

@@ -28,6 +28,10 @@ struct GroupingParameters {
 struct FeatureGroup {
   cv::Rect2d box;            ///< bounding box of the members' extents, pixels
   std::vector<int> members;  ///< keypoint indices
+  /// The whole obstacle's box voted by the members (median of their matched training
+  /// features' geometry, FeatureVote); width 0 when no member had a vote.
+  cv::Rect2d voted_box;
+  int votes = 0;  ///< members that voted
   [[nodiscard]] int matches() const { return static_cast<int>(members.size()); }
 };
 

@@ -20,14 +20,16 @@ cv::Mat usableGrey(const CameraImage& image, const CameraInfo& info, DetectorCou
 
 void addObstacles(const std::vector<FeatureGroup>& groups, int threshold,
                   const BoxCalibration& calibration, const CameraMatrix& camera,
-                  const CameraInfo& info, double obstacle_height_m, FeatureObstaclePercept& out,
-                  DetectorCounters& counters) {
+                  const CameraInfo& info, const LocationParameters& location,
+                  FeatureObstaclePercept& out, DetectorCounters& counters) {
   const std::size_t first = out.obstacles.size();
   for (const FeatureGroup& group : groups) {  // largest first
     if (group.matches() < threshold) continue;
-    const auto obstacle = locateObstacle(group, calibration, camera, info, obstacle_height_m);
+    LocationFailure failure = LocationFailure::none;
+    const auto obstacle = locateObstacle(group, calibration, camera, info, location, &failure);
     if (!obstacle) {
       ++counters.unlocated;
+      if (failure == LocationFailure::implausible) ++counters.implausible;
       continue;
     }
     // A smaller group centred inside a larger one's full box is another part of the same

@@ -7,6 +7,7 @@
 
 #include "Modules/Perception/Features/BoxCalibration.h"
 #include "Modules/Perception/Features/FeatureGrouping.h"
+#include "Modules/Perception/Features/ObstacleGeometry.h"
 #include "Representations/Infrastructure/CameraImage.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Perception/CameraMatrix.h"
@@ -22,6 +23,7 @@ struct DetectorCounters {
   long empty_image = 0;    ///< no camera frame this cycle
   long bad_image = 0;      ///< wrong type or a size other than CameraInfo's
   long unlocated = 0;      ///< obstacle groups without distance (invalid camera matrix, ...)
+  long implausible = 0;    ///< of which: the voted box's distances disagree or are too far
 };
 
 /// The grey image of a usable frame (CV_8UC3 of CameraInfo's size), else empty (counted).
@@ -31,7 +33,7 @@ cv::Mat usableGrey(const CameraImage& image, const CameraInfo& info, DetectorCou
 /// inside an earlier (larger) group's full box is merged into it (score = summed matches).
 void addObstacles(const std::vector<FeatureGroup>& groups, int threshold,
                   const BoxCalibration& calibration, const CameraMatrix& camera,
-                  const CameraInfo& info, double obstacle_height_m, FeatureObstaclePercept& out,
-                  DetectorCounters& counters);
+                  const CameraInfo& info, const LocationParameters& location,
+                  FeatureObstaclePercept& out, DetectorCounters& counters);
 
 }  // namespace cuefusion::features

@@ -37,7 +37,7 @@ void FernDetector::update(FeatureObstaclePercept& out) {
   out.obstacle_matches = static_cast<int>(std::count(
       detection.labels.begin(), detection.labels.end(), features::FeatureLabel::obstacle));
   features::addObstacles(detection.groups, detection.threshold, classifier_->calibration(), *camera,
-                         *info, params.obstacle_height_m, out, counters_);
+                         *info, params.location, out, counters_);
 }
 
 CUEFUSION_MODULE(FernDetector, "Perception")

@@ -16,12 +16,13 @@ namespace cuefusion {
 struct FernDetectorParameters {
   std::string model = "fern_model.bin";  ///< in Config/Learned/
   int match_threshold = 0;               ///< 0: the threshold learned with the model
-  double obstacle_height_m = 0.58;
+  /// Distance and bearing of a group; ferns store no votes, so the calibrated box is used.
+  features::LocationParameters location{.require_votes = false};
   template <class V>
   void visit(V& v) {
     v("model", model);
     v("match_threshold", match_threshold);
-    v("obstacle_height_m", obstacle_height_m);
+    v("location", location);
   }
 };
 

@@ -27,7 +27,7 @@ void MSERSIFTDetector::setDatabase(features::DescriptorDatabase database,
 
 void MSERSIFTDetector::update(FeatureObstaclePercept& out) {
   features::runDetector(detector_.get(), *image, *info, *camera, params.match_threshold,
-                        params.obstacle_height_m, out, counters_);
+                        params.location, out, counters_);
 }
 
 CUEFUSION_MODULE(MSERSIFTDetector, "Perception")

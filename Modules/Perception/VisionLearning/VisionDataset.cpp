@@ -144,6 +144,7 @@ std::vector<VisionSample> renderDataset(const DatasetSpec& spec,
         if (!o.is_robot || !o.in_view) continue;
         const cv::Rect box(o.box_x_px, o.box_y_px, o.box_width_px, o.box_height_px);
         sample.robot_boxes.push_back(box);
+        sample.robots.push_back(o);
         if (o.visible_fraction >= spec.min_visible_fraction &&
             o.box_height_px >= spec.min_box_height_px) {
           sample.target_boxes.push_back(box);

@@ -10,16 +10,18 @@
 #include <vector>
 
 #include "Representations/Infrastructure/CameraInfo.h"
+#include "Representations/Sim2D/GroundTruth.h"
 #include "Sim2D/Camera/RenderScene.h"
 
 namespace cuefusion::vision {
 
 /// One rendered image and what is known about it.
 struct VisionSample {
-  cv::Mat bgr;                         ///< CV_8UC3
-  cv::Mat class_mask;                  ///< CV_8U ColorClass per pixel (when requested)
-  std::vector<cv::Rect> robot_boxes;   ///< every robot with visible pixels
-  std::vector<cv::Rect> target_boxes;  ///< robots at least min_visible_fraction visible
+  cv::Mat bgr;                              ///< CV_8UC3
+  cv::Mat class_mask;                       ///< CV_8U ColorClass per pixel (when requested)
+  std::vector<cv::Rect> robot_boxes;        ///< every robot with visible pixels
+  std::vector<GroundTruthObstacle> robots;  ///< their truth (robot frame), as robot_boxes
+  std::vector<cv::Rect> target_boxes;       ///< robots at least min_visible_fraction visible
   std::vector<double> target_distances_m;
   bool has_obstacle = false;  ///< at least one target robot
   sim2d::CameraView view;

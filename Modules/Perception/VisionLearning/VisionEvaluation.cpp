@@ -111,7 +111,12 @@ std::vector<std::vector<int>> drawSubsets(int total, int pick, int repeats, std:
 std::vector<features::LabelledImage> labelledImages(const std::vector<VisionSample>& samples) {
   std::vector<features::LabelledImage> images;
   images.reserve(samples.size());
-  for (const VisionSample& s : samples) images.push_back({s.bgr, s.robot_boxes});
+  for (const VisionSample& s : samples) {
+    features::LabelledImage image{s.bgr, s.robot_boxes, {}};
+    for (const GroundTruthObstacle& robot : s.robots)
+      image.whole.push_back(robot.visible_fraction >= 0.95);
+    images.push_back(std::move(image));
+  }
   return images;
 }
 
