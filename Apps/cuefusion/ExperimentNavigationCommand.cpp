@@ -8,6 +8,9 @@
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
+#include "Representations/Modeling/TrackedObstacles.h"
+#include "Representations/Motion/WalkRequest.h"
+#include "Representations/Sim2D/GroundTruth.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
 #include "Sim2D/Simulator.h"
 
@@ -22,6 +25,8 @@ struct Trial {
   bool reached = false;
   double time_s = 0.0;  ///< to the goal (reached only)
   double min_clearance_m = 0.0;
+  double first_collision_s = -1.0;                  ///< time of the first contact (collided only)
+  Eigen::Vector2d end_m = Eigen::Vector2d::Zero();  ///< where robot 0 was at the end
 };
 
 /// Mean and (population) standard deviation.
@@ -39,7 +44,7 @@ nlohmann::json stat(const std::vector<double>& values) {
 
 /// Runs robot 0 through the scenario until it is inside its target zone or time is up.
 Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::path& root,
-               const std::string& policy, std::uint64_t seed) {
+               const std::string& policy, std::uint64_t seed, bool trace) {
   sim2d::SimulatorOptions options;
   options.config_root = root;
   options.config_scenario = "navigation-" + policy;
@@ -50,6 +55,26 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   Trial trial;
   while (!sim.finished()) {
     sim.runCycle();
+    if (trace && sim.cognition(robot.id) != nullptr && sim.cycle() % 3 == 0) {
+      // Robot 0 every 0.1 s: pose, walk request, tracks and the true obstacles within 2.5 m
+      // (robot frame).
+      Blackboard& bb = sim.cognition(robot.id)->blackboard();
+      const Pose2D pose = sim.robotPose(robot.id);
+      const WalkRequest& w = bb.get<WalkRequest>();
+      std::fprintf(stderr, "trace %s %llu t %.1f pose %.2f %.2f %.2f walk %.2f %.2f %.2f |",
+                   policy.c_str(), static_cast<unsigned long long>(seed), sim.time_s(),
+                   pose.translation_m.x(), pose.translation_m.y(), pose.rotation_rad, w.vx_mps,
+                   w.vy_mps, w.omega_radps);
+      for (const auto& o : bb.get<TrackedObstacles>().obstacles)
+        std::fprintf(stderr, " T%d(%.2f %.2f v %.2f %.2f u%d)", o.id, o.position_m.x(),
+                     o.position_m.y(), o.velocity_mps.x(), o.velocity_mps.y(), o.updates);
+      std::fprintf(stderr, " |");
+      for (const auto& o : bb.get<GroundTruth>().obstacles)
+        if (o.distance_m < 2.5)
+          std::fprintf(stderr, " G%d(%.2f %.2f v %.2f %.2f)", o.id, o.position_m.x(),
+                       o.position_m.y(), o.velocity_mps.x(), o.velocity_mps.y());
+      std::fprintf(stderr, "\n");
+    }
     if ((sim.robotPose(robot.id).translation_m - goal).norm() <= robot.target.radius_m) {
       trial.reached = true;
       trial.time_s = sim.time_s();
@@ -59,13 +84,16 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   const sim2d::RobotRecord& record = sim.records().front();
   trial.collided = record.collisions() > 0;
   trial.min_clearance_m = record.min_clearance_m;
+  if (!record.contacts.empty()) trial.first_collision_s = record.contacts.front().time_s;
+  trial.end_m = sim.robotPose(robot.id).translation_m;
   return trial;
 }
 
 int runExperimentNavigation(const std::vector<std::string>& argv) {
   Arguments args("experiment navigation",
-                 "Safety trials (paper §4.3): robot 0 crosses the field among five random\n"
-                 "walkers (scenario crossing-oracle) with each obstacle perception policy --\n"
+                 "Safety trials (paper §4.3): robot 0 crosses the field among eight random\n"
+                 "walkers crossing its path (scenario crossing-dense) with each obstacle "
+                 "perception policy --\n"
                  "none (no avoidance), sonar only, colour only, MSER-SIFT only, fused -- and\n"
                  "reports collision rate, goal rate, mean time to the goal and minimum\n"
                  "clearance. Trial i uses seed SEED+i. Vision percepts come from PerceptOracle\n"
@@ -73,10 +101,12 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   args.standard()
       .option("trials", "N", "trials per policy", "20")
       .option("seed", "N", "seed of the first trial", "1")
-      .option("scenario", "NAME", "scenario file to run", "crossing-oracle")
+      .option("scenario", "NAME", "scenario file to run", "crossing-dense")
       .option("policies", "LIST", "comma-separated subset of none,sonar,color,mser_sift,fused",
               "none,sonar,color,mser_sift,fused")
-      .flag("quiet", "no progress on stderr");
+      .flag("quiet", "no progress on stderr")
+      .flag("per-trial", "one line per trial on stderr (seed, outcome, end position)")
+      .flag("trace", "robot 0's pose, walk request, tracks and nearby truth every 0.1 s (stderr)");
   if (!args.parse(argv)) return 0;
   const int trials = args.getInt("trials");
   const int first_seed = args.getInt("seed");
@@ -111,15 +141,23 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
     std::vector<double> collided, reached, times, clearances;
     for (int i = 0; i < trials; ++i) {
       const auto seed = static_cast<std::uint64_t>(first_seed + i);
-      const Trial t = runTrial(scenario, root, policy, seed);
+      const Trial t = runTrial(scenario, root, policy, seed, args.has("trace"));
       collided.push_back(t.collided ? 1.0 : 0.0);
       reached.push_back(t.reached ? 1.0 : 0.0);
       if (t.reached) times.push_back(t.time_s);
       clearances.push_back(t.min_clearance_m);
-      if (progress)
+      if (args.has("per-trial"))
+        std::fprintf(
+            stderr,
+            "navigation %-9s seed %3llu: %s%s, clearance %.2f m, end (%.2f, %.2f)"
+            "%s\n",
+            policy.c_str(), static_cast<unsigned long long>(seed), t.reached ? "goal" : "no goal",
+            t.collided ? ", COLLISION" : "", t.min_clearance_m, t.end_m.x(), t.end_m.y(),
+            t.collided ? (" at " + std::to_string(t.first_collision_s) + " s").c_str() : "");
+      else if (progress)
         std::fprintf(stderr, "\rnavigation %-9s trial %d/%d", policy.c_str(), i + 1, trials);
     }
-    if (progress) std::fprintf(stderr, "\n");
+    if (progress && !args.has("per-trial")) std::fprintf(stderr, "\n");
     result["policies"][policy] = {{"collision_rate", stat(collided)},
                                   {"goal_rate", stat(reached)},
                                   {"mean_time_s", stat(times)},

@@ -18,6 +18,7 @@ max_repulsion: 4.0  # cap (attraction has magnitude 1)
 detour_lookahead_m: 2.0  # clusters with a larger clearance are ignored
 edge_offset_rad: 0.12  # aim this far beyond a blocking cluster's edge
 release_clearance_m: 1.2  # forget a side when this far away
+max_detour_rad: 2.6  # never aim further from the target than this
 safety_radius_m: 0.34  # centre distance below which the robot backs off
 back_off_mps: 0.15  # 0: stop instead of backing off
 stagnation_window_s: 2.5  # progress is judged over this time

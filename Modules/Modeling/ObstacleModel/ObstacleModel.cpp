@@ -283,9 +283,19 @@ void ObstacleModel::update(TrackedObstacles& out) {
   for (std::size_t g = 0; g < fused.size(); ++g) {
     const Eigen::Matrix2d r =
         measurementCovariance(fused[g], params.abs_error_to_std * fused[g].distance_error_m, 0.0);
+    const double r_major =
+        0.5 * (r.trace() + std::sqrt(std::pow(r(0, 0) - r(1, 1), 2) + 4.0 * r(0, 1) * r(1, 0)));
     for (std::size_t t = 0; t < tracks_.size(); ++t) {
       const double d2 = tracks_[t].filter.mahalanobisSquared(fused[g].position(), r);
-      if (d2 <= params.association_gate) candidates.emplace_back(d2, g, t);
+      // Physically, too: a walking robot cannot have moved further than the measurement
+      // noise plus plausible_speed_mps times the time it was unseen (a long-unseen track's
+      // covariance alone would let false positives far away capture it).
+      const double unseen = std::max(0.0, now - tracks_[t].last_seen_s);
+      const double reach = params.association_max_jump_m +
+                           std::sqrt(params.association_gate * r_major) +
+                           params.plausible_speed_mps * unseen;
+      const double jump = (fused[g].position() - tracks_[t].filter.position()).norm();
+      if (d2 <= params.association_gate && jump <= reach) candidates.emplace_back(d2, g, t);
     }
   }
   std::sort(candidates.begin(), candidates.end());
@@ -312,6 +322,11 @@ void ObstacleModel::update(TrackedObstacles& out) {
     double radial_std = params.abs_error_to_std * m.distance_error_m;
     if (track_of[g] >= 0) {
       Track& track = tracks_[static_cast<std::size_t>(track_of[g])];
+      if (now - track.last_seen_s > params.reacquire_after_s) {
+        track.filter.resetVelocity(params.initial_velocity_std_mps);
+        track.fixes.clear();
+        ++reacquisitions_;
+      }
       if (!secondary[g]) {
         radial_std = applyTemporalCue(track, m, radial_std);
         bootstrapVelocity(track);

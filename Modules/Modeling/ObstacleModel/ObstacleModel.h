@@ -24,11 +24,13 @@ struct ObstacleModelParameters {
   double stale_time_s = 1.0;  ///< tracks not seen for this long while observable are removed
   /// Tracks outside every sensor's view (camera turned away, beyond the sonar) are predicted
   /// for this long before they are removed: the head sweep must not forget an obstacle.
-  double unobserved_stale_time_s = 4.0;
+  double unobserved_stale_time_s = 1.5;
   /// Tentative tracks (fewer than confirmed_updates updates) are removed after this long
   /// unseen: one-off false positives must not live on as predicted phantoms.
   double tentative_stale_time_s = 0.3;
   int confirmed_updates = 5;
+  /// A track seen again after this long unseen restarts its velocity (0 +- initial std).
+  double reacquire_after_s = 0.5;
   double camera_half_fov_rad = 0.42;  ///< horizontal, around the head yaw
   double camera_range_m = 4.0;        ///< obstacles beyond are not expected to be seen
   double sonar_range_m = 1.2;         ///< centre distance the sonar reliably sees within
@@ -36,10 +38,11 @@ struct ObstacleModelParameters {
   int min_updates = 2;                 ///< tracks are reported after this many updates
   double acceleration_std_mps2 = 0.2;  ///< process noise (walking NAOs accelerate gently)
   double odometry_noise_fraction = 0.05;
-  double initial_velocity_std_mps = 0.3;
-  double max_speed_mps = 1.0;                  ///< obstacles (walking robots) are not faster
+  double initial_velocity_std_mps = 0.15;
+  double max_speed_mps = 0.5;                  ///< obstacles (walking robots) are not faster
   double grouping_gate = 2.0;                  ///< |difference| <= gate * (sum of expected errors)
   double association_gate = 9.21;              ///< Mahalanobis^2 (chi^2, 2 dof, 99 %)
+  double association_max_jump_m = 0.3;         ///< + gate x measurement std + speed x unseen
   double abs_error_to_std = 1.2533;            ///< std of a Gaussian / its mean absolute value
   double robot_velocity_inflation_s = 0.1;     ///< axes widen by robot speed * this
   double obstacle_velocity_inflation_s = 0.1;  ///< ... and by obstacle speed * this
@@ -72,6 +75,7 @@ struct ObstacleModelParameters {
     v("unobserved_stale_time_s", unobserved_stale_time_s);
     v("tentative_stale_time_s", tentative_stale_time_s);
     v("confirmed_updates", confirmed_updates);
+    v("reacquire_after_s", reacquire_after_s);
     v("camera_half_fov_rad", camera_half_fov_rad);
     v("camera_range_m", camera_range_m);
     v("sonar_range_m", sonar_range_m);
@@ -83,6 +87,7 @@ struct ObstacleModelParameters {
     v("max_speed_mps", max_speed_mps);
     v("grouping_gate", grouping_gate);
     v("association_gate", association_gate);
+    v("association_max_jump_m", association_max_jump_m);
     v("abs_error_to_std", abs_error_to_std);
     v("robot_velocity_inflation_s", robot_velocity_inflation_s);
     v("obstacle_velocity_inflation_s", obstacle_velocity_inflation_s);
@@ -130,6 +135,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   }
   /// Bootstrapped velocities rejected as implausible since start-up.
   [[nodiscard]] long rejectedVelocities() const { return rejected_velocities_; }
+  /// Tracks seen again after reacquire_after_s (their velocity restarted) since start-up.
+  [[nodiscard]] long reacquisitions() const { return reacquisitions_; }
 
  private:
   /// A position whose distance came from Eq. 4, in the odometry frame.
@@ -185,6 +192,7 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   int temporal_corrections_ = 0;
   int rejected_cues_ = 0;
   long rejected_velocities_ = 0;
+  long reacquisitions_ = 0;
 };
 
 }  // namespace cuefusion

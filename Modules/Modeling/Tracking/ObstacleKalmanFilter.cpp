@@ -73,6 +73,14 @@ void ObstacleKalmanFilter::update(int offset, const Eigen::Vector2d& z, const Ei
   covariance_ = 0.5 * (covariance_ + covariance_.transpose());
 }
 
+void ObstacleKalmanFilter::resetVelocity(double velocity_std_mps) {
+  state_.tail<2>().setZero();
+  covariance_.topRightCorner<2, 2>().setZero();
+  covariance_.bottomLeftCorner<2, 2>().setZero();
+  covariance_.bottomRightCorner<2, 2>() =
+      Eigen::Matrix2d::Identity() * velocity_std_mps * velocity_std_mps;
+}
+
 void ObstacleKalmanFilter::clampSpeed(double max_speed_mps) {
   const double speed = state_.tail<2>().norm();
   if (speed > max_speed_mps && speed > 0.0) state_.tail<2>() *= max_speed_mps / speed;

@@ -50,6 +50,9 @@ class ObstacleKalmanFilter {
   [[nodiscard]] const Matrix4& covariance() const { return covariance_; }
   /// Limits the speed (a walking robot is not faster than this), keeping the direction.
   void clampSpeed(double max_speed_mps);
+  /// Forgets the velocity: zero with the given std, uncorrelated with the position (a track
+  /// re-acquired after a long gap must not turn the gap's prediction error into a speed).
+  void resetVelocity(double velocity_std_mps);
 
  private:
   /// Joint update with z = H x + noise(r); H selects rows `offset`, `offset + 1`.

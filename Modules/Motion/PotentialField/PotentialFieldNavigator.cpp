@@ -13,7 +13,6 @@ namespace cuefusion {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kMaxDetourRad = 2.6;  // never aim further back than this
 
 bool young(const FieldObstacle& o, const PotentialFieldParameters& p) {
   return o.updates < p.min_track_updates;
@@ -208,7 +207,7 @@ double PotentialFieldNavigator::detourOffset(const PotentialFieldParameters& p, 
     for (std::size_t j = 0; j < n; ++j)
       if (root(j) == *blocking) commit(discs_[j].id, side);
     offset += side == PassSide::left ? high + p.edge_offset_rad : low - p.edge_offset_rad;
-    offset = std::clamp(offset, -kMaxDetourRad, kMaxDetourRad);
+    offset = std::clamp(offset, -p.max_detour_rad, p.max_detour_rad);
     detouring = true;
   }
   return offset;
@@ -299,7 +298,7 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
   if (escape_until_s_) {
     result.escaping = true;
     offset += (escape_side_ == PassSide::left ? 1.0 : -1.0) * p.escape_angle_rad;
-    offset = std::clamp(offset, -kMaxDetourRad, kMaxDetourRad);
+    offset = std::clamp(offset, -p.max_detour_rad, p.max_detour_rad);
   }
   const double attraction = std::min(1.0, distance / p.slow_down_distance_m);
   Eigen::Vector2d force = attraction * unit(target_angle + offset);

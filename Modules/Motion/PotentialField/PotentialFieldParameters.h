@@ -30,6 +30,7 @@ struct PotentialFieldParameters {
   double detour_lookahead_m = 2.0;   ///< clusters with a larger clearance are ignored
   double edge_offset_rad = 0.12;     ///< aim this far beyond a blocking cluster's edge
   double release_clearance_m = 1.2;  ///< forget a side when this far away
+  double max_detour_rad = 2.6;       ///< never aim further from the target than this
   // Safety.
   double safety_radius_m = 0.34;  ///< centre distance below which the robot backs off
   double back_off_mps = 0.15;     ///< 0: stop instead of backing off
@@ -68,6 +69,7 @@ struct PotentialFieldParameters {
     v("detour_lookahead_m", detour_lookahead_m);
     v("edge_offset_rad", edge_offset_rad);
     v("release_clearance_m", release_clearance_m);
+    v("max_detour_rad", max_detour_rad);
     v("safety_radius_m", safety_radius_m);
     v("back_off_mps", back_off_mps);
     v("stagnation_window_s", stagnation_window_s);

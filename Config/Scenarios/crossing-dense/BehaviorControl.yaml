@@ -1,0 +1,5 @@
+# crossing-dense: walk to robot 0's target zone (scenario.yaml: target 3.9, 0.0).
+navigate:
+  waypoints: [{x_m: 3.9, y_m: 0.0}]
+  arrival_tolerance_m: 0.15
+  speed_fraction: 1.0
