@@ -21,7 +21,8 @@ struct SchemeScore {
   std::vector<double> distance_m;
   std::vector<double> bearing_rad;
   int frames = 0;
-  int correct = 0;
+  int correct = 0;   ///< the paper's per-image detection accuracy (SchemeFrame::correct)
+  int complete = 0;  ///< stricter: every expected obstacle and nothing else
 };
 
 /// Matches the tracks against the obstacles any scheme should see.
@@ -164,6 +165,7 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
           auto& sc = score[s];
           ++sc.frames;
           sc.correct += single[s].correct() ? 1 : 0;
+          sc.complete += single[s].complete() ? 1 : 0;
           for (const auto& m : single[s].matched) {
             const SchemeErrorModel& model = models[m.scheme];
             sc.distance_m.push_back(
@@ -178,6 +180,7 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
             matchTracks(tracks, truth, rig.cameraRendered(), limits, errors);
         ++score[3].frames;
         score[3].correct += fused.correct() ? 1 : 0;
+        score[3].complete += fused.complete() ? 1 : 0;
         for (const auto& [ed, eb] : errors) {
           score[3].distance_m.push_back(std::abs(ed));
           score[3].bearing_rad.push_back(std::abs(eb));
@@ -206,6 +209,8 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
           {"distance_cm", statJson(sc.distance_m, 100.0)},
           {"bearing_deg", s == 0 ? nlohmann::json(nullptr) : statJson(sc.bearing_rad, 57.29578)},
           {"accuracy", sc.frames > 0 ? static_cast<double>(sc.correct) / sc.frames : 0.0},
+          {"accuracy_all_obstacles",
+           sc.frames > 0 ? static_cast<double>(sc.complete) / sc.frames : 0.0},
           {"measurements", sc.distance_m.size()}};
     }
     std::cout << j.dump(2) << "\n";
@@ -216,8 +221,8 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
   if (!choice.fallback_reason.empty())
     std::printf("  WARNING: VC and VM are PerceptOracle noise, not the real modules: %s\n",
                 choice.fallback_reason.c_str());
-  std::printf("  %-18s %-15s %-13s %-9s | paper: distance  bearing  accuracy\n", "scheme",
-              "distance (cm)", "bearing (°)", "acc. (%)");
+  std::printf("  %-18s %-15s %-13s %-9s %-9s | paper: distance  bearing  accuracy\n", "scheme",
+              "distance (cm)", "bearing (°)", "acc. (%)", "all (%)");
   for (std::size_t s = 0; s < 4; ++s) {
     const auto& sc = score[s];
     const fusion::Stat d = fusion::stat(sc.distance_m);
@@ -225,9 +230,13 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
     char bearing[32] = "-";
     if (s != 0 && b.n > 0)
       std::snprintf(bearing, sizeof bearing, "%.1f +- %.1f", b.mean * 57.29578, b.std * 57.29578);
-    std::printf("  %-18s %5.1f +- %-6.1f %-13s %5.1f     | %s\n", names[s], d.mean * 100,
-                d.std * 100, bearing, sc.frames ? 100.0 * sc.correct / sc.frames : 0.0, paper[s]);
+    std::printf("  %-18s %5.1f +- %-6.1f %-13s %5.1f     %5.1f     | %s\n", names[s], d.mean * 100,
+                d.std * 100, bearing, sc.frames ? 100.0 * sc.correct / sc.frames : 0.0,
+                sc.frames ? 100.0 * sc.complete / sc.frames : 0.0, paper[s]);
   }
+  std::printf(
+      "  acc.: the paper's per-image detection accuracy (an obstacle detected where one is,\n"
+      "  nothing reported where none is); all: every expected obstacle and nothing else.\n");
   return 0;
 }
 

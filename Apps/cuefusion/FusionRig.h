@@ -37,8 +37,15 @@ struct SchemeFrame {
   int expected = 0;         ///< obstacles this scheme should report (in its view and range)
   int expected_found = 0;   ///< of which it reported
   int false_positives = 0;  ///< reports with no obstacle there
-  /// The frame is right for this scheme: every expected obstacle reported, nothing else.
-  [[nodiscard]] bool correct() const { return expected_found == expected && false_positives == 0; }
+  /// The paper's detection (classification) accuracy of an image (§4, Tables 1-5): an image
+  /// with obstacles is right when an obstacle is detected where one is and nothing is reported
+  /// where none is; an image without is right when nothing is reported.
+  [[nodiscard]] bool correct() const {
+    if (false_positives > 0) return false;
+    return expected > 0 ? expected_found > 0 : expected_found == 0;
+  }
+  /// Stricter than the paper: every expected obstacle reported, nothing else.
+  [[nodiscard]] bool complete() const { return expected_found == expected && false_positives == 0; }
 };
 
 /// Obstacle robots and robot 0's camera/sonar geometry as the matcher sees them.
