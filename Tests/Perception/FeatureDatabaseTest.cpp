@@ -94,7 +94,10 @@ TEST(FeatureDatabaseTest, SaveAndLoadRoundTrip) {
   db.extractor_yaml = "k: 1.3";
   db.match_threshold = 7;
   db.calibration = {2.5, 1.5, 0.1, 1.2, 9};
-  db.add(cluster(rng, 20, 200.f, 60.f), FeatureLabel::obstacle);
+  db.rule = {0.8, 250.0, 0.25};
+  std::vector<FeatureVote> votes(20);
+  votes[3] = {0.5f, 4.0f, 9.0f, 3.0f};
+  db.add(cluster(rng, 20, 200.f, 60.f), FeatureLabel::obstacle, &votes);
   db.add(cluster(rng, 30, 40.f, 60.f), FeatureLabel::background);
   const auto file = tempFile("roundtrip.bin");
   db.save(file);
@@ -108,7 +111,46 @@ TEST(FeatureDatabaseTest, SaveAndLoadRoundTrip) {
   ASSERT_EQ(loaded.size(), 50);
   EXPECT_EQ(loaded.labels(), db.labels());
   EXPECT_EQ(cv::norm(loaded.descriptors(), db.descriptors(), cv::NORM_INF), 0.0);
+  EXPECT_EQ(loaded.rule.ratio, 0.8);
+  EXPECT_EQ(loaded.rule.max_distance, 250.0);
+  EXPECT_EQ(loaded.rule.vote_tolerance, 0.25);
+  ASSERT_EQ(loaded.votes().size(), 50u);
+  EXPECT_TRUE(loaded.votes()[3].valid());
+  EXPECT_EQ(loaded.votes()[3].dy, 4.0f);
+  EXPECT_EQ(loaded.votes()[3].width, 3.0f);
+  EXPECT_FALSE(loaded.votes()[4].valid());
+  EXPECT_FALSE(loaded.votes()[30].valid());  // background rows have none
   std::filesystem::remove(file);
+}
+
+TEST(FeatureDatabaseTest, MatchRuleNeedsAMarginOverTheBackgroundAndALimit) {
+  const MatchRule paper;  // plain nearest neighbour
+  EXPECT_EQ(labelOf({100.f, 101.f, 0}, paper), FeatureLabel::obstacle);
+  EXPECT_EQ(labelOf({101.f, 100.f, 0}, paper), FeatureLabel::background);
+  const MatchRule margin{0.8, 0.0, 0.0};
+  EXPECT_EQ(labelOf({100.f, 101.f, 0}, margin), FeatureLabel::background);  // ambiguous
+  EXPECT_EQ(labelOf({79.f, 100.f, 0}, margin), FeatureLabel::obstacle);
+  const MatchRule limit{1.0, 90.0, 0.0};
+  EXPECT_EQ(labelOf({89.f, 200.f, 0}, limit), FeatureLabel::obstacle);
+  EXPECT_EQ(labelOf({91.f, 200.f, 0}, limit), FeatureLabel::background);  // too far from all
+  // classify() applies the database's rule: a query halfway between the classes is
+  // obstacle under the plain rule only if nearer the obstacle, never with a margin.
+  std::mt19937_64 rng(6);
+  DescriptorDatabase db;
+  cv::Mat obstacle = cluster(rng, 1, 200.f, 0.f), background = cluster(rng, 1, 40.f, 0.f);
+  db.add(obstacle, FeatureLabel::obstacle);
+  db.add(background, FeatureLabel::background);
+  cv::Mat query = 0.52 * obstacle + 0.48 * background;
+  std::vector<FeatureLabel> labels;
+  db.classify(query, labels);
+  EXPECT_EQ(labels[0], FeatureLabel::obstacle);
+  db.rule = margin;
+  db.classify(query, labels);
+  EXPECT_EQ(labels[0], FeatureLabel::background);
+  std::vector<NearestPair> nearest;
+  db.nearest(query, nearest);
+  EXPECT_EQ(nearest[0].obstacle_row, 0);
+  EXPECT_LT(nearest[0].obstacle_distance, nearest[0].background_distance);
 }
 
 TEST(FeatureDatabaseTest, CorruptTruncatedOrMissingFilesAreClearErrors) {
@@ -164,6 +206,37 @@ TEST(FeatureGroupingTest, GroupsNearbyObstacleFeaturesAndCountsMatches) {
   EXPECT_NEAR(groups[0].box.width, 58.0, 1e-6);
   EXPECT_EQ(obstacleMatchesIn(keypoints, labels, cv::Rect2d(90, 190, 100, 30)), 6);
   EXPECT_EQ(obstacleMatchesIn(keypoints, labels, cv::Rect2d(290, 290, 60, 20)), 0);
+}
+
+}  // namespace
+}  // namespace cuefusion::features
+
+// Votes: each member of a group votes with its nearest obstacle row's geometry (in units of
+// its own keypoint size); the group's box is the median, so one wild vote does not move it.
+#include "Modules/Perception/Features/FeatureObstacleDetector.h"
+
+namespace cuefusion::features {
+namespace {
+
+TEST(FeatureVoteTest, GroupBoxIsTheMedianOfTheMembersVotes) {
+  DescriptorDatabase db;
+  std::mt19937_64 rng(7);
+  // Rows 0 and 1: "I sit 2 sizes above the bottom, the box is 10 sizes high, 4 wide, centred
+  // on me"; row 2: a wild vote.
+  std::vector<FeatureVote> votes{
+      {0.f, 2.f, 10.f, 4.f}, {0.f, 2.f, 10.f, 4.f}, {5.f, -9.f, 1.f, 1.f}};
+  db.add(cluster(rng, 3, 200.f, 60.f), FeatureLabel::obstacle, &votes);
+  std::vector<cv::KeyPoint> keypoints{
+      {100.f, 200.f, 10.f}, {104.f, 210.f, 10.f}, {102.f, 205.f, 10.f}};
+  std::vector<NearestPair> nearest{{1.f, 9.f, 0}, {1.f, 9.f, 1}, {1.f, 9.f, 2}};
+  FeatureGroup group;
+  group.members = {0, 1, 2};
+  voteGroupBox(group, keypoints, nearest, db);
+  EXPECT_EQ(group.votes, 3);
+  EXPECT_NEAR(group.voted_box.height, 100.0, 1e-9);
+  EXPECT_NEAR(group.voted_box.width, 40.0, 1e-9);
+  EXPECT_NEAR(group.voted_box.y + group.voted_box.height, 220.0, 1e-9);       // 220, 230, 115
+  EXPECT_NEAR(group.voted_box.x + 0.5 * group.voted_box.width, 104.0, 1e-9);  // 100, 104, 152
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ namespace cuefusion::features {
 
 namespace {
 constexpr char kMagic[] = "CFDESCDB";
-constexpr std::uint32_t kVersion = 2;  // 2: match rule and per-row obstacle votes
+constexpr std::uint32_t kVersion = 3;  // 2: match rule and votes; 3: rule.vote_tolerance
 constexpr int kBlockRows = 256;        // query rows per batchDistance call (bounds memory)
 }  // namespace
 
@@ -177,6 +177,7 @@ void DescriptorDatabase::save(const std::filesystem::path& file) const {
   out.put(static_cast<std::int32_t>(calibration.samples));
   out.put(rule.ratio);
   out.put(rule.max_distance);
+  out.put(rule.vote_tolerance);
   out.putString(kind);
   out.putString(extractor_yaml);
   for (int i = 0; i < size(); ++i) {
@@ -196,8 +197,9 @@ void DescriptorDatabase::save(const std::filesystem::path& file) const {
 DescriptorDatabase DescriptorDatabase::load(const std::filesystem::path& file) {
   ByteReader in(file.string(), std::string(kMagic, sizeof(kMagic) - 1));
   const auto version = in.get<std::uint32_t>("version");
-  if (version != kVersion)
-    throw in.error("version " + std::to_string(version) + ", expected " + std::to_string(kVersion));
+  if (version != kVersion && version != 2)
+    throw in.error("version " + std::to_string(version) + ", expected 2 or " +
+                   std::to_string(kVersion));
   const auto dims = in.get<std::uint32_t>("descriptor length");
   if (dims != static_cast<std::uint32_t>(kSiftDescriptorLength))
     throw in.error("descriptor length " + std::to_string(dims) + ", expected 128");
@@ -211,7 +213,9 @@ DescriptorDatabase DescriptorDatabase::load(const std::filesystem::path& file) {
   db.calibration.samples = in.get<std::int32_t>("calibration");
   db.rule.ratio = in.get<double>("match rule");
   db.rule.max_distance = in.get<double>("match rule");
-  if (!(db.rule.ratio > 0.0) || !std::isfinite(db.rule.max_distance))
+  if (version >= 3) db.rule.vote_tolerance = in.get<double>("match rule");
+  if (!(db.rule.ratio > 0.0) || !std::isfinite(db.rule.max_distance) ||
+      !(db.rule.vote_tolerance >= 0.0))
     throw in.error("match rule ratio " + std::to_string(db.rule.ratio) + ", max distance " +
                    std::to_string(db.rule.max_distance));
   db.kind = in.getString("kind");

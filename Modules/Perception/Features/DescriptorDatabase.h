@@ -33,10 +33,15 @@ struct FeatureVote {
 
 /// How a query is labelled from its nearest obstacle (distance d_o) and nearest background
 /// (d_b) descriptor: obstacle iff d_o < ratio * d_b and (max_distance <= 0 or d_o <=
-/// max_distance). ratio 1 and no limit is the paper's plain nearest neighbour.
+/// max_distance). ratio 1, no limit and no vote check is the paper's plain nearest neighbour.
 struct MatchRule {
   double ratio = 1.0;
   double max_distance = 0.0;
+  /// Spatial consistency (0: off): an obstacle-labelled feature whose vote (FeatureVote)
+  /// disagrees with its group's median vote — bottom off by more than this fraction of the
+  /// voted height, or height off by more than 1 + this factor — or that has no vote is
+  /// relabelled background, and the rest is regrouped (FeatureObstacleDetector).
+  double vote_tolerance = 0.0;
 };
 
 /// One query's nearest obstacle and background descriptors.

@@ -32,6 +32,34 @@ void labelAndGroup(FeatureDetection& detection, const DescriptorDatabase& databa
       groupObstacleFeatures(detection.features.keypoints, detection.labels, grouping);
   for (FeatureGroup& group : detection.groups)
     voteGroupBox(group, detection.features.keypoints, detection.nearest, database);
+  if (!(rule.vote_tolerance > 0.0)) return;
+  // Spatial consistency: members must vote for (about) their group's box.
+  bool changed = false;
+  for (const FeatureGroup& group : detection.groups) {
+    const cv::Rect2d& box = group.voted_box;
+    for (const int k : group.members) {
+      const int row = detection.nearest[static_cast<std::size_t>(k)].obstacle_row;
+      const FeatureVote* v = row < 0 ? nullptr : &database.votes()[static_cast<std::size_t>(row)];
+      bool consistent = v && v->valid() && group.votes > 0;
+      if (consistent) {
+        const cv::KeyPoint& p = detection.features.keypoints[static_cast<std::size_t>(k)];
+        const double bottom = p.pt.y + v->dy * p.size;
+        const double height = v->height * p.size;
+        consistent = std::abs(bottom - (box.y + box.height)) <= rule.vote_tolerance * box.height &&
+                     std::max(height, box.height) <=
+                         (1.0 + rule.vote_tolerance) * std::min(height, box.height);
+      }
+      if (!consistent) {
+        detection.labels[static_cast<std::size_t>(k)] = FeatureLabel::background;
+        changed = true;
+      }
+    }
+  }
+  if (!changed) return;
+  detection.groups =
+      groupObstacleFeatures(detection.features.keypoints, detection.labels, grouping);
+  for (FeatureGroup& group : detection.groups)
+    voteGroupBox(group, detection.features.keypoints, detection.nearest, database);
 }
 
 namespace {

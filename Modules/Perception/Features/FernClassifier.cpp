@@ -179,6 +179,11 @@ FernDetection FernClassifier::detect(const cv::Mat& grey, int threshold_override
   return detection;
 }
 
+void FernClassifier::setDecision(double decision_log_odds, int match_threshold) {
+  params_.decision_log_odds = decision_log_odds;
+  params_.match_threshold = std::max(1, match_threshold);
+}
+
 void FernClassifier::save(const std::filesystem::path& file) const {
   ByteWriter out;
   out.putBytes(reinterpret_cast<const std::uint8_t*>(kMagic), sizeof(kMagic) - 1);

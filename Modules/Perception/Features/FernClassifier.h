@@ -81,6 +81,8 @@ class FernClassifier {
   void train(const std::vector<LabelledImage>& images, DatabaseTrainingReport* report = nullptr);
   /// Labels the keypoints of an 8-bit grey image; untrained: all background.
   FernDetection detect(const cv::Mat& grey, int threshold_override = 0);
+  /// Sets decision_log_odds and match_threshold (tuned after training; no retraining needed).
+  void setDecision(double decision_log_odds, int match_threshold);
 
   void save(const std::filesystem::path& file) const;
   /// Throws cuefusion::Error naming the file for a missing, corrupt or mismatched file.

@@ -35,6 +35,11 @@ std::string describe(const TunedCandidate& c) {
   s << c.method;
   if (!c.sigma_option.empty()) s << " " << c.sigma_option;
   if (c.sigma_option == "k_sqrt") s << " K=" << c.k;
+  if (c.method != "fern")
+    s << " ratio=" << c.rule.ratio << " max_distance=" << c.rule.max_distance
+      << " vote_tolerance=" << c.rule.vote_tolerance;
+  else
+    s << " decision_log_odds=" << c.decision_log_odds;
   s << " threshold=" << c.threshold << ": TP " << percent(c.validation.tpRate()) << ", TN "
     << percent(c.validation.tnRate());
   if (c.database_size) s << " (" << c.database_size << " descriptors)";
@@ -45,6 +50,13 @@ void writeCandidate(YAML::Emitter& out, const TunedCandidate& c) {
   out << YAML::BeginMap;
   if (!c.sigma_option.empty()) out << YAML::Key << "sigma_option" << YAML::Value << c.sigma_option;
   if (c.sigma_option == "k_sqrt") out << YAML::Key << "k" << YAML::Value << c.k;
+  if (c.method == "fern") {
+    out << YAML::Key << "decision_log_odds" << YAML::Value << c.decision_log_odds;
+  } else {
+    out << YAML::Key << "match_ratio" << YAML::Value << c.rule.ratio;
+    out << YAML::Key << "max_match_distance" << YAML::Value << c.rule.max_distance;
+    out << YAML::Key << "vote_tolerance" << YAML::Value << c.rule.vote_tolerance;
+  }
   out << YAML::Key << "threshold" << YAML::Value << c.threshold;
   out << YAML::Key << "validation_tp_rate" << YAML::Value << c.validation.tpRate();
   out << YAML::Key << "validation_tn_rate" << YAML::Value << c.validation.tnRate();
@@ -149,11 +161,11 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
     auto recognizer =
         std::make_unique<SiftRecognizer>(mserParameters(option.sigma, option.k), o.database);
     recognizer->train(train_images);
-    const auto evidence = collectEvidence(*recognizer, validation);
-    TunedCandidate c{"mser_sift", option.sigma,
-                     option.k,    bestThreshold(evidence, o.max_threshold),
-                     {},          recognizer->database().size()};
-    c.validation = confusionAt(evidence, c.threshold);
+    const SiftTuning tuned = tuneSift(*recognizer, validation, o.max_threshold, o.sift_grid);
+    TunedCandidate c{"mser_sift",      option.sigma,
+                     option.k,         tuned.threshold,
+                     tuned.validation, recognizer->database().size(),
+                     tuned.rule,       0.0};
     say(o, describe(c));
     result.mser_candidates.push_back(c);
     if (c.validation.accuracy() > best_accuracy + 1e-12) {
@@ -162,7 +174,6 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
       best = std::move(recognizer);
     }
   }
-  best->setThreshold(result.mser_sift.threshold);
   best->save((learned_dir / "mser_sift_database.bin").string());
   result.files.push_back("mser_sift_database.bin");
 
@@ -170,31 +181,25 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
   {
     SiftRecognizer sift(o.dog, o.database);
     sift.train(train_images);
-    const auto evidence = collectEvidence(sift, validation, progressOf(o, "sift validation"));
-    result.sift = {
-        "sift", "", 0.0, bestThreshold(evidence, o.max_threshold), {}, sift.database().size()};
-    result.sift.validation = confusionAt(evidence, result.sift.threshold);
+    const SiftTuning tuned =
+        tuneSift(sift, validation, o.max_threshold, o.sift_grid, progressOf(o, "sift validation"));
+    result.sift = {"sift",     "", 0.0, tuned.threshold, tuned.validation, sift.database().size(),
+                   tuned.rule, 0.0};
     say(o, describe(result.sift));
-    sift.setThreshold(result.sift.threshold);
     sift.save((learned_dir / "dog_sift_database.bin").string());
     result.files.push_back("dog_sift_database.bin");
   }
 
-  // FERN baseline: its threshold is a training parameter stored in the model, so the model is
-  // trained once to tune it and again with the tuned value when that differs.
+  // FERN baseline: trained once; its decision log-odds and threshold are tuned on the
+  // validation set from one pass (both are stored in the model).
   if (o.train_fern) {
-    features::FernParameters fp = o.fern;
-    auto ferns = std::make_unique<FernRecognizer>(fp);
+    auto ferns = std::make_unique<FernRecognizer>(o.fern);
     ferns->train(train_images);
-    const auto evidence = collectEvidence(*ferns, validation, progressOf(o, "fern validation"));
-    result.fern = {"fern", "", 0.0, bestThreshold(evidence, o.max_threshold), {}, 0};
-    result.fern.validation = confusionAt(evidence, result.fern.threshold);
+    const FernTuning tuned =
+        tuneFern(*ferns, validation, o.max_threshold, progressOf(o, "fern validation"));
+    result.fern = {"fern",           "", 0.0, tuned.threshold,
+                   tuned.validation, 0,  {},  tuned.decision_log_odds};
     say(o, describe(result.fern));
-    if (result.fern.threshold != fp.match_threshold) {
-      fp.match_threshold = result.fern.threshold;
-      ferns = std::make_unique<FernRecognizer>(fp);
-      ferns->train(train_images);
-    }
     ferns->save((learned_dir / "fern_model.bin").string());
     result.files.push_back("fern_model.bin");
   }

@@ -13,6 +13,7 @@
 
 #include "Modules/Perception/Color/ColorTableLearner.h"
 #include "Modules/Perception/VisionLearning/VisionEvaluation.h"
+#include "Modules/Perception/VisionLearning/VisionTuning.h"
 
 namespace cuefusion::vision {
 
@@ -32,6 +33,7 @@ struct BootstrapOptions {
   std::uint64_t seed = 1;
   std::vector<double> k_grid{1.0, 1.15, 1.3, 1.45, 1.6};  ///< K values for sigma = K sqrt(.)
   int max_threshold = 15;
+  SiftTuningGrid sift_grid;  ///< match rules tried with every threshold (MSER-SIFT and SIFT)
   bool train_fern = true;
   ColorTableLearningParameters color;
   features::DatabaseTrainingParameters database;
@@ -49,7 +51,9 @@ struct TunedCandidate {
   double k = 0.0;            ///< mser_sift k_sqrt only
   int threshold = 0;
   Confusion validation;
-  int database_size = 0;  ///< descriptors kept (0 for fern)
+  int database_size = 0;         ///< descriptors kept (0 for fern)
+  features::MatchRule rule;      ///< mser_sift, sift: tuned with the threshold
+  double decision_log_odds = 0;  ///< fern: tuned with the threshold
 };
 
 /// Everything the bootstrap chose and wrote.

@@ -89,9 +89,11 @@ std::unique_ptr<Recognizer> ExperimentRun::trainMser(const std::string& sigma_op
   auto recognizer = std::make_unique<SiftRecognizer>(mserParameters(sigma_option, k),
                                                      features::DatabaseTrainingParameters{});
   recognizer->train(labelledImages(training()));
-  const int t = bestThreshold(evidence(*recognizer, validation(), "validation " + sigma_option));
-  recognizer->setThreshold(t);
-  if (threshold) *threshold = t;
+  // Tuned as `learn vision` does: match rule and threshold on the validation set.
+  const SiftTuning tuned =
+      tuneSift(*recognizer, validation(), BootstrapOptions{}.max_threshold, SiftTuningGrid{},
+               progressOf(*this, "validation " + sigma_option));
+  if (threshold) *threshold = tuned.threshold;
   return recognizer;
 }
 

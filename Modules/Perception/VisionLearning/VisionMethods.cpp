@@ -57,6 +57,13 @@ void SiftRecognizer::train(const std::vector<features::LabelledImage>& images) {
                                                                   training_.grouping);
 }
 
+void SiftRecognizer::setRule(const features::MatchRule& rule) {
+  database_.rule = rule;
+  if (detector_)
+    detector_ = std::make_unique<features::FeatureObstacleDetector>(makeExtractor(), database_,
+                                                                    training_.grouping);
+}
+
 features::FeatureDetection SiftRecognizer::detect(const cv::Mat& image) {
   if (!detector_) return {};
   return detector_->detect(features::toGrey(image));
@@ -79,9 +86,18 @@ void FernRecognizer::train(const std::vector<features::LabelledImage>& images) {
   ferns_.train(images);
 }
 
+features::FernDetection FernRecognizer::detect(const cv::Mat& image) {
+  return ferns_.detect(features::toGrey(image), threshold_);
+}
+
+void FernRecognizer::setDecision(double log_odds, int threshold) {
+  ferns_.setDecision(log_odds, threshold);
+  threshold_ = threshold;
+}
+
 std::vector<ObstacleGroup> FernRecognizer::groups(const cv::Mat& image) {
   std::vector<ObstacleGroup> out;
-  const features::FernDetection d = ferns_.detect(features::toGrey(image), threshold_);
+  const features::FernDetection d = detect(image);
   for (const features::FeatureGroup& g : d.groups) out.push_back({g.box, g.matches()});
   return out;
 }

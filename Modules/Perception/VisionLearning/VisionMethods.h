@@ -55,7 +55,10 @@ class SiftRecognizer : public Recognizer {
   /// The full classification of an image (features, labels, groups); empty untrained.
   features::FeatureDetection detect(const cv::Mat& image);
   void setThreshold(int threshold) override { database_.match_threshold = threshold; }
+  /// The match rule (obstacle/background distance ratio, absolute limit) used from now on.
+  void setRule(const features::MatchRule& rule);
   void save(const std::string& file) const override { database_.save(file); }
+  [[nodiscard]] const features::GroupingParameters& grouping() const { return training_.grouping; }
   [[nodiscard]] const features::DescriptorDatabase& database() const { return database_; }
   [[nodiscard]] const features::DatabaseTrainingReport& report() const { return report_; }
 
@@ -75,12 +78,17 @@ class FernRecognizer : public Recognizer {
  public:
   explicit FernRecognizer(features::FernParameters parameters = {});
   explicit FernRecognizer(features::FernClassifier trained);
+  /// The full classification of an image (keypoints, log-odds, labels, groups).
+  features::FernDetection detect(const cv::Mat& image);
+  /// The log-odds above which a keypoint is obstacle (stored in the model) and the threshold.
+  void setDecision(double log_odds, int threshold);
   void train(const std::vector<features::LabelledImage>& images) override;
   std::vector<ObstacleGroup> groups(const cv::Mat& image) override;
   void setThreshold(int threshold) override { threshold_ = threshold; }
   /// Saves the model; its stored threshold is the one it was trained with (see vision.md).
   void save(const std::string& file) const override { ferns_.save(file); }
   [[nodiscard]] const features::FernClassifier& classifier() const { return ferns_; }
+  [[nodiscard]] int threshold() const { return threshold_; }
 
  private:
   features::FernClassifier ferns_;
