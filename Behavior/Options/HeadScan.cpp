@@ -56,6 +56,8 @@ void HeadScan::action(OptionCycle& /*cycle*/) {
     // Its side towards the path, so both stay in the image.
     const double towards_path = normalizeAngle(walking - bearing);
     yaw = bearing + std::clamp(towards_path, -params_.side_offset_rad, params_.side_offset_rad);
+    head.yaw_rad = std::clamp(yaw, -params_.look_max_yaw_rad, params_.look_max_yaw_rad);
+    return;
   } else {
     const double phase =
         2.0 * std::numbers::pi * stateTime() / std::max(params_.sweep_period_s, 0.1);

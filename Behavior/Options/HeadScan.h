@@ -15,6 +15,8 @@ struct HeadScanParameters {
   double release_obstacle_m = 1.5;  ///< back to sweeping when none is nearer than this
   double min_look_s = 0.5;          ///< look at least this long (no head flicker)
   double side_offset_rad = 0.25;    ///< aim at the obstacle's side towards the path
+  /// Yaw limit while looking at a near obstacle (it may be beside the robot; NAO limit 2.08).
+  double look_max_yaw_rad = 2.0;
   template <class V>
   void visit(V& v) {
     v("sweep_amplitude_rad", sweep_amplitude_rad);
@@ -26,6 +28,7 @@ struct HeadScanParameters {
     v("release_obstacle_m", release_obstacle_m);
     v("min_look_s", min_look_s);
     v("side_offset_rad", side_offset_rad);
+    v("look_max_yaw_rad", look_max_yaw_rad);
   }
 };
 

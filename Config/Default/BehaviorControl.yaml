@@ -13,3 +13,4 @@ head_scan:
   release_obstacle_m: 1.5
   min_look_s: 0.5
   side_offset_rad: 0.25
+  look_max_yaw_rad: 2.0  # while looking at a near obstacle (it may be beside the robot)
