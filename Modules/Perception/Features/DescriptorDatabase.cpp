@@ -53,7 +53,11 @@ void DescriptorDatabase::add(const cv::Mat& descriptors, FeatureLabel label,
     votes_.insert(votes_.end(), votes->begin(), votes->end());
   else
     votes_.insert(votes_.end(), static_cast<std::size_t>(descriptors.rows), FeatureVote{});
-  reindex();
+  // Append to the per-class index (a full reindex per add would be quadratic in training).
+  const int c = label == FeatureLabel::obstacle ? 1 : 0;
+  const int first = descriptors_.rows - descriptors.rows;
+  class_rows_[c].push_back(descriptors);
+  for (int i = 0; i < descriptors.rows; ++i) class_index_[c].push_back(first + i);
 }
 
 int DescriptorDatabase::count(FeatureLabel label) const {
