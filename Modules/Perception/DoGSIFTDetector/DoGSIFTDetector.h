@@ -1,53 +1,22 @@
 #pragma once
-#include <memory>
-#include <string>
-
-#include "Framework/Module.h"
-#include "Modules/Perception/Features/DescriptorDatabase.h"
-#include "Modules/Perception/Features/FeatureObstacleDetector.h"
-#include "Modules/Perception/Features/PerceptBuilding.h"
-#include "Representations/Infrastructure/CameraImage.h"
-#include "Representations/Infrastructure/CameraInfo.h"
-#include "Representations/Perception/CameraMatrix.h"
-#include "Representations/Perception/FeatureObstaclePercept.h"
+#include "Modules/Perception/Features/DatabaseDetectorModule.h"
+#include "Modules/Perception/Features/DogSiftExtractor.h"
 
 namespace cuefusion {
 
-/// Parameters of DoGSIFTDetector (the extractor's own come from the learned database).
-struct DoGSIFTDetectorParameters {
-  std::string database = "dog_sift_database.bin";  ///< in Config/Learned/
-  int match_threshold = 0;                         ///< 0: the threshold learned with the database
-  features::LocationParameters location;           ///< distance and bearing of a group
-  features::GroupingParameters grouping;
-  template <class V>
-  void visit(V& v) {
-    v("database", database);
-    v("match_threshold", match_threshold);
-    v("location", location);
-    v("grouping", grouping);
-  }
+/// What makes the shared database detector DoG-SIFT.
+struct DogSiftDetectorTraits {
+  using Extractor = features::DogSiftExtractor;
+  using ExtractorParameters = features::DogSiftParameters;
+  static constexpr const char* kind = "dog_sift";
+  static constexpr const char* default_database = "dog_sift_database.bin";
+  static constexpr const char* name = "DoGSIFTDetector";
 };
+
+using DoGSIFTDetectorParameters = features::DatabaseDetectorParameters;
 
 /// The paper's SIFT baseline: OpenCV's full DoG detector and SIFT descriptors, with the same
 /// database format and classifier as MSERSIFTDetector (its own learned database).
-class DoGSIFTDetector : public Module<DoGSIFTDetectorParameters> {
- public:
-  Requires<CameraImage> image{this};
-  Requires<CameraInfo> info{this};
-  Requires<CameraMatrix> camera{this};
-  Provides<FeatureObstaclePercept> percept{this};
-
-  /// Loads the database; a missing file degrades to empty percepts (counted), a corrupt or
-  /// mismatched one throws cuefusion::Error naming the file.
-  void start(const ModuleContext& context) override;
-  void update(FeatureObstaclePercept& out);
-  /// Uses a database directly (tests, tools); its extractor parameters are applied.
-  void setDatabase(features::DescriptorDatabase database, const std::string& origin = "database");
-  [[nodiscard]] const features::DetectorCounters& counters() const { return counters_; }
-
- private:
-  std::unique_ptr<features::FeatureObstacleDetector> detector_;
-  features::DetectorCounters counters_;
-};
+class DoGSIFTDetector : public features::DatabaseDetectorModule<DogSiftDetectorTraits> {};
 
 }  // namespace cuefusion
