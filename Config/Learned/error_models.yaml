@@ -47,26 +47,26 @@ schemes:
         samples: 548
   vm:
     distance:
-      degree: 2
-      coefficients: [0.1633535633, 0.3662063489, -0.05417004644, 1.241907697, 0.06762734047, 0.3309123664]
-      offset: -0.3114225702
-      distance_range_m: [0.2108813624, 4.781816476]
-      bearing_range_rad: [-0.5357767964, 0.4948051946]
+      degree: 0
+      coefficients: [0.2927281469]
+      offset: -0.2142111163
+      distance_range_m: [0.3884419811, 4.468322061]
+      bearing_range_rad: [-0.5400330016, 0.5179649042]
       min_error: 0.001
       fit:
-        train_rmse: 0.4682965822
-        validation_rmse: 0.4949238828
-        mean_abs_error: 0.4397942801
-        samples: 294
+        train_rmse: 0.3519749305
+        validation_rmse: 0.3554114483
+        mean_abs_error: 0.2927281469
+        samples: 265
     bearing:
       degree: 2
-      coefficients: [-0.001474577373, -0.01416631532, -0.00174510362, 0.05037409053, 0.0112398456, 0.04021899423]
-      offset: 0.002668695398
-      distance_range_m: [0.2108813624, 4.781816476]
-      bearing_range_rad: [-0.5357767964, 0.4948051946]
+      coefficients: [0.002327192894, -0.01177702129, -0.004654849654, 0.01984450428, -0.0135650355, 0.02897821071]
+      offset: 0.0025340614
+      distance_range_m: [0.3884419811, 4.468322061]
+      bearing_range_rad: [-0.5400330016, 0.5179649042]
       min_error: 0.001
       fit:
-        train_rmse: 0.02805048818
-        validation_rmse: 0.02872207824
-        mean_abs_error: 0.02270326284
-        samples: 294
+        train_rmse: 0.01611817844
+        validation_rmse: 0.01714603915
+        mean_abs_error: 0.01473328706
+        samples: 265
