@@ -155,12 +155,7 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
         tracker->update(tracks);
         if (cycle < first_scored) continue;
         const GroundTruth& truth = rig.truth();
-        const std::array<fusion::SchemeFrame, 3> single{
-            fusion::matchSonar(rig.sonar(), truth, limits),
-            fusion::matchVision(Scheme::vc, rig.color().obstacles, truth, rig.cameraRendered(),
-                                limits),
-            fusion::matchVision(Scheme::vm, rig.features().obstacles, truth, rig.cameraRendered(),
-                                limits)};
+        const std::array<fusion::SchemeFrame, 3> single = rig.matchSchemes(limits);
         for (std::size_t s = 0; s < 3; ++s) {
           auto& sc = score[s];
           ++sc.frames;

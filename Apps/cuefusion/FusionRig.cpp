@@ -168,6 +168,12 @@ void FusionRig::setObstaclePose(int k, const Pose2D& pose) { sim_->setRobotPose(
 
 void FusionRig::step() { sim_->runCycle(); }
 
+std::array<SchemeFrame, 3> FusionRig::matchSchemes(const MatchLimits& limits) const {
+  return {matchSonar(sonar(), truth(), limits),
+          matchVision(Scheme::vc, color().obstacles, truth(), cameraRendered(), limits),
+          matchVision(Scheme::vm, features().obstacles, truth(), cameraRendered(), limits)};
+}
+
 const GroundTruth& FusionRig::truth() const {
   return sim_->cognition(0)->blackboard().get<GroundTruth>();
 }

@@ -4,6 +4,7 @@
 // or PerceptOracle when they are unavailable), obstacle robots placed at known positions,
 // and the matching of each scheme's measurements against the ground truth.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -102,6 +103,8 @@ class FusionRig {
   [[nodiscard]] const FrameInfo& frame() const;
   [[nodiscard]] const OdometryData& odometry() const;
   [[nodiscard]] bool cameraRendered() const { return source_ == PerceptSource::real; }
+  /// This cycle's percepts of US, VC and VM (indexed by Scheme) matched against the truth.
+  [[nodiscard]] std::array<SchemeFrame, 3> matchSchemes(const MatchLimits& limits) const;
   [[nodiscard]] PerceptSource source() const { return source_; }
   [[nodiscard]] const std::filesystem::path& configRoot() const { return config_root_; }
 

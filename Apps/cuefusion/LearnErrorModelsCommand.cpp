@@ -91,12 +91,7 @@ int runLearnErrorModels(const std::vector<std::string>& argv) {
   for (int pose = 0; pose < poses; ++pose) {
     placeScene(rig, rng, obstacles);
     rig.step();
-    std::vector<fusion::SchemeFrame> frames{
-        fusion::matchSonar(rig.sonar(), rig.truth(), limits),
-        fusion::matchVision(Scheme::vc, rig.color().obstacles, rig.truth(), rig.cameraRendered(),
-                            limits),
-        fusion::matchVision(Scheme::vm, rig.features().obstacles, rig.truth(), rig.cameraRendered(),
-                            limits)};
+    const std::array<fusion::SchemeFrame, 3> frames = rig.matchSchemes(limits);
     for (const auto& f : frames)
       for (const auto& m : f.matched) {
         const auto s = static_cast<std::size_t>(m.scheme);

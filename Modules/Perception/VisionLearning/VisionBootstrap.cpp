@@ -64,36 +64,27 @@ void writeCandidate(YAML::Emitter& out, const TunedCandidate& c) {
   out << YAML::EndMap;
 }
 
+/// One set of the paper's protocol: `per_class` images with and as many without obstacles; the
+/// sets of one seed never share rooms (seed * 1000 + set).
+DatasetSpec protocolSpec(const char* name, int per_class, std::uint64_t seed, int set, bool masks) {
+  DatasetSpec s;
+  s.name = name;
+  s.with_obstacles = per_class;
+  s.without_obstacles = per_class;
+  s.seed = seed * 1000 + static_cast<std::uint64_t>(set);
+  s.masks = masks;
+  return s;
+}
+
 }  // namespace
 
-DatasetSpec trainingSpec(std::uint64_t seed) {
-  DatasetSpec s;
-  s.name = "training";
-  s.with_obstacles = 30;
-  s.without_obstacles = 30;
-  s.seed = seed * 1000 + 1;
-  s.masks = true;
-  return s;
-}
+DatasetSpec trainingSpec(std::uint64_t seed) { return protocolSpec("training", 30, seed, 1, true); }
 
 DatasetSpec validationSpec(std::uint64_t seed) {
-  DatasetSpec s;
-  s.name = "validation";
-  s.with_obstacles = 50;
-  s.without_obstacles = 50;
-  s.seed = seed * 1000 + 2;
-  s.masks = true;
-  return s;
+  return protocolSpec("validation", 50, seed, 2, true);
 }
 
-DatasetSpec testSpec(std::uint64_t seed) {
-  DatasetSpec s;
-  s.name = "test";
-  s.with_obstacles = 150;
-  s.without_obstacles = 150;
-  s.seed = seed * 1000 + 3;
-  return s;
-}
+DatasetSpec testSpec(std::uint64_t seed) { return protocolSpec("test", 150, seed, 3, false); }
 
 features::FernParameters bootstrapFernParameters() {
   features::FernParameters p;
