@@ -21,14 +21,29 @@ struct SchemeScore {
   std::vector<double> distance_m;
   std::vector<double> bearing_rad;
   int frames = 0;
-  int correct = 0;   ///< the paper's per-image detection accuracy (SchemeFrame::correct)
-  int complete = 0;  ///< stricter: every expected obstacle and nothing else
+  int correct = 0;             ///< the paper's per-image detection accuracy (SchemeFrame::correct)
+  int complete = 0;            ///< stricter: every expected obstacle and nothing else
+  int correct_all_tracks = 0;  ///< fused only: tentative tracks counted as detections too
+  /// Single schemes only: |distance error| of the scheme and of the fused track on the same
+  /// obstacle in the same frame (the fair comparison: each scheme sees other obstacles).
+  std::vector<double> paired_scheme_m;
+  std::vector<double> paired_fused_m;
 };
 
-/// Matches the tracks against the obstacles any scheme should see.
+/// A fused track's error on one obstacle.
+struct TrackError {
+  int obstacle_id = 0;
+  double distance_m = 0.0;
+  double bearing_rad = 0.0;
+};
+
+/// Matches the tracks (only the confirmed ones when confirmed_only) against the obstacles any
+/// scheme should see. A track matches an obstacle within a fixed distance gate and a bearing
+/// gate widened by the track's own bearing uncertainty (a sonar-only track knows its bearing
+/// only as a cone, as the sonar scheme is scored).
 fusion::SchemeFrame matchTracks(const TrackedObstacles& tracks, const GroundTruth& truth,
                                 bool camera_rendered, const fusion::MatchLimits& limits,
-                                std::vector<std::pair<double, double>>& errors) {
+                                bool confirmed_only, std::vector<TrackError>& errors) {
   fusion::SchemeFrame frame;
   std::vector<int> expected;
   for (const auto& o : truth.obstacles)
@@ -37,13 +52,20 @@ fusion::SchemeFrame matchTracks(const TrackedObstacles& tracks, const GroundTrut
   frame.expected = static_cast<int>(expected.size());
   std::vector<int> found;
   for (const auto& t : tracks.obstacles) {
+    if (confirmed_only && !t.confirmed) continue;
+    const Eigen::Vector2d radial = t.position_m.normalized();
+    const Eigen::Vector2d tangential(-radial.y(), radial.x());
+    const double bearing_std =
+        std::sqrt(std::max(0.0, tangential.dot(t.position_covariance * tangential))) /
+        std::max(t.distance_m, 0.1);
     const GroundTruthObstacle* best = nullptr;
     double best_cost = 1e9;
     for (const auto& o : truth.obstacles) {
       if (!o.is_robot) continue;
       const double db = std::abs(normalizeAngle(t.bearing_rad - o.bearing_rad));
       const double dd = std::abs(t.distance_m - o.distance_m);
-      if (db > 0.2 + std::atan2(o.radius_m, o.distance_m) || dd > 0.4 + 0.25 * o.distance_m)
+      if (db > 0.2 + std::atan2(o.radius_m, o.distance_m) + 2.58 * bearing_std ||
+          dd > 0.4 + 0.25 * o.distance_m)
         continue;
       if (db + dd < best_cost) {
         best_cost = db + dd;
@@ -61,8 +83,8 @@ fusion::SchemeFrame matchTracks(const TrackedObstacles& tracks, const GroundTrut
     found.push_back(best->id);
     if (std::find(expected.begin(), expected.end(), best->id) != expected.end()) {
       ++frame.expected_found;
-      errors.emplace_back(t.distance_m - best->distance_m,
-                          normalizeAngle(t.bearing_rad - best->bearing_rad));
+      errors.push_back({best->id, t.distance_m - best->distance_m,
+                        normalizeAngle(t.bearing_rad - best->bearing_rad)});
     }
   }
   return frame;
@@ -155,6 +177,13 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
         tracker->update(tracks);
         if (cycle < first_scored) continue;
         const GroundTruth& truth = rig.truth();
+        std::vector<TrackError> errors;
+        std::vector<TrackError> unused;
+        const fusion::SchemeFrame fused =
+            matchTracks(tracks, truth, rig.cameraRendered(), limits, true, errors);
+        const bool all_tracks_correct =
+            matchTracks(tracks, truth, rig.cameraRendered(), limits, false, unused).correct();
+        score[3].correct_all_tracks += all_tracks_correct ? 1 : 0;
         const std::array<fusion::SchemeFrame, 3> single = rig.matchSchemes(limits);
         for (std::size_t s = 0; s < 3; ++s) {
           auto& sc = score[s];
@@ -163,22 +192,26 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
           sc.complete += single[s].complete() ? 1 : 0;
           for (const auto& m : single[s].matched) {
             const SchemeErrorModel& model = models[m.scheme];
-            sc.distance_m.push_back(
-                std::abs(m.measured_distance_m - model.distance.offset - m.true_distance_m));
+            const double error =
+                std::abs(m.measured_distance_m - model.distance.offset - m.true_distance_m);
+            sc.distance_m.push_back(error);
             if (model.bearing && m.scheme != Scheme::us)
               sc.bearing_rad.push_back(std::abs(normalizeAngle(
                   m.measured_bearing_rad - model.bearing->offset - m.true_bearing_rad)));
+            const auto track = std::find_if(errors.begin(), errors.end(), [&](const TrackError& e) {
+              return e.obstacle_id == m.obstacle_id;
+            });
+            if (track == errors.end()) continue;
+            sc.paired_scheme_m.push_back(error);
+            sc.paired_fused_m.push_back(std::abs(track->distance_m));
           }
         }
-        std::vector<std::pair<double, double>> errors;
-        const fusion::SchemeFrame fused =
-            matchTracks(tracks, truth, rig.cameraRendered(), limits, errors);
         ++score[3].frames;
         score[3].correct += fused.correct() ? 1 : 0;
         score[3].complete += fused.complete() ? 1 : 0;
-        for (const auto& [ed, eb] : errors) {
-          score[3].distance_m.push_back(std::abs(ed));
-          score[3].bearing_rad.push_back(std::abs(eb));
+        for (const auto& e : errors) {
+          score[3].distance_m.push_back(std::abs(e.distance_m));
+          score[3].bearing_rad.push_back(std::abs(e.bearing_rad));
         }
       }
     }
@@ -206,7 +239,16 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
           {"accuracy", sc.frames > 0 ? static_cast<double>(sc.correct) / sc.frames : 0.0},
           {"accuracy_all_obstacles",
            sc.frames > 0 ? static_cast<double>(sc.complete) / sc.frames : 0.0},
+          {"accuracy_tentative_tracks_too",
+           s == 3 && sc.frames > 0
+               ? nlohmann::json(static_cast<double>(sc.correct_all_tracks) / sc.frames)
+               : nlohmann::json(nullptr)},
           {"measurements", sc.distance_m.size()}};
+      if (s < 3)
+        j["schemes"][keys[s]]["paired_with_fused"] = {
+            {"scheme_distance_cm", statJson(sc.paired_scheme_m, 100.0)},
+            {"fused_distance_cm", statJson(sc.paired_fused_m, 100.0)},
+            {"pairs", sc.paired_scheme_m.size()}};
     }
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -229,9 +271,19 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
                 d.std * 100, bearing, sc.frames ? 100.0 * sc.correct / sc.frames : 0.0,
                 sc.frames ? 100.0 * sc.complete / sc.frames : 0.0, paper[s]);
   }
+  std::printf("  same obstacle, same frame (distance |error|, cm): scheme vs its fused track\n");
+  for (std::size_t s = 0; s < 3; ++s) {
+    const fusion::Stat a = fusion::stat(score[s].paired_scheme_m);
+    const fusion::Stat b = fusion::stat(score[s].paired_fused_m);
+    std::printf("  %-18s %5.1f +- %-6.1f fused %5.1f +- %-6.1f (%zu pairs)\n", names[s],
+                a.mean * 100, a.std * 100, b.mean * 100, b.std * 100, a.n);
+  }
   std::printf(
       "  acc.: the paper's per-image detection accuracy (an obstacle detected where one is,\n"
-      "  nothing reported where none is); all: every expected obstacle and nothing else.\n");
+      "  nothing reported where none is); all: every expected obstacle and nothing else.\n"
+      "  US + VC + VM counts ObstacleModel's confirmed tracks (>= confirmed_updates updates, what\n"
+      "  the walker acts on); with its tentative tracks too, acc. is %.1f %%.\n",
+      score[3].frames ? 100.0 * score[3].correct_all_tracks / score[3].frames : 0.0);
   return 0;
 }
 

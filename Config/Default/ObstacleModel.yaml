@@ -24,6 +24,12 @@ sonar_cone_half_width_rad: 0.5236
 sonar_both_half_width_rad: 0.9599
 max_distance_m: 8.0
 min_distance_m: 0.2  # nearer after the bias is removed: inside the robot, dropped and counted
+sonar_free_space: true  # camera measurements where the sonar reads empty space are dropped
+sonar_free_trust_m: 1.5  # the paper trusts the sonar to 1.5 m (a real NAO: about 0.7 m)
+sonar_free_cone_margin_rad: 0.1  # the body must reach this far into a cone
+sonar_contradiction_sigmas: 2.0
+sonar_contradiction_margin_m: 0.1
+obstacle_radius_m: 0.12
 temporal_cues: true
 temporal_history_s: 3.0
 temporal_min_baseline_m: 0.1

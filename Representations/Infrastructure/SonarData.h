@@ -5,7 +5,8 @@
 
 namespace cuefusion {
 
-/// Raw chest sonar readings: nearest echo per sensor; NaN when the sensor gave nothing.
+/// Raw chest sonar readings: nearest echo per sensor; beyond the sensor's range when nothing
+/// echoed, NaN when the sensor gave nothing (a dropout).
 struct SonarData {
   double left_distance_m = std::numeric_limits<double>::quiet_NaN();
   double right_distance_m = std::numeric_limits<double>::quiet_NaN();

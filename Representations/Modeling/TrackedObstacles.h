@@ -20,6 +20,9 @@ struct TrackedObstacle {
   unsigned schemes = 0;               ///< bit mask of ObstacleScheme seen in the last update
   double distance_std_m = 0.0;        ///< radial std of the position estimate
   bool temporally_corrected = false;  ///< last update's distance came from Eq. 4
+  /// Updated often enough to be an obstacle, not a one-off false detection (tentative tracks
+  /// are reported too, for inspection; what acts on obstacles uses the confirmed ones).
+  bool confirmed = false;
 };
 
 /// Bits of TrackedObstacle::schemes.
@@ -28,10 +31,12 @@ enum ObstacleScheme : unsigned { scheme_us = 1U, scheme_vc = 2U, scheme_vm = 4U 
 /// The obstacle model's tracks (kept across cycles by its provider).
 struct TrackedObstacles {
   std::vector<TrackedObstacle> obstacles;
-  int dropped_measurements = 0;    ///< bad measurements (NaN, negative distance) this cycle
-  long dropped_total = 0;          ///< ... since start-up
-  int temporal_corrections = 0;    ///< distances corrected by Eq. 4 this cycle
-  int rejected_temporal_cues = 0;  ///< Eq. 4 pairs refused this cycle (noise parallax, gate)
+  int dropped_measurements = 0;       ///< bad measurements (NaN, negative distance) this cycle
+  long dropped_total = 0;             ///< ... since start-up
+  int contradicted_measurements = 0;  ///< camera measurements in sonar free space this cycle
+  long contradicted_total = 0;        ///< ... since start-up
+  int temporal_corrections = 0;       ///< distances corrected by Eq. 4 this cycle
+  int rejected_temporal_cues = 0;     ///< Eq. 4 pairs refused this cycle (noise parallax, gate)
 };
 
 CUEFUSION_PERSISTENT_REPRESENTATION(TrackedObstacles);

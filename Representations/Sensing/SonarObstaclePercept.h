@@ -9,7 +9,13 @@ struct SonarObstaclePercept {
   bool valid = false;
   double distance_m = 0.0;
   Side side = Side::none;
-  double bearing_rad = 0.0;   ///< centre of the cone(s) that saw it
+  double bearing_rad = 0.0;  ///< centre of the cone(s) that saw it
+  /// Per cone, how far it is known to be empty this cycle: up to the first echo, or to the
+  /// trusted range when nothing echoed; 0 when the reading was a dropout (nothing known).
+  double left_free_m = 0.0;
+  double right_free_m = 0.0;
+  double left_axis_rad = 0.4363;  ///< the cones' axes (robot frame), as the SonarModel has them
+  double right_axis_rad = -0.4363;
   int rejected_readings = 0;  ///< readings dropped this cycle (NaN, out of range, dropout)
 };
 

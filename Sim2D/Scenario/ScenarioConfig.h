@@ -57,7 +57,10 @@ struct SonarSettings {
   int rays_per_cone = 9;
   double mount_forward_m = 0.05;  ///< sensors sit this far in front of the body centre
   double min_range_m = 0.2;       ///< nearer echoes read as min_range_m
-  double max_range_m = 1.5;       ///< beyond: no echo (NaN)
+  double max_range_m = 1.5;       ///< beyond: no echo (reads no_echo_reading_m)
+  /// What a sensor reads when nothing echoes within max_range_m: a NAO reports no echo as its
+  /// maximum reading, not as an error (NaN is reserved for dropouts).
+  double no_echo_reading_m = 5.0;
   double noise_sigma_m = 0.02;
   double dropout_probability = 0.02;     ///< reading is NaN
   double false_echo_probability = 0.01;  ///< reading is a random short range
@@ -71,6 +74,7 @@ struct SonarSettings {
     v("mount_forward_m", mount_forward_m);
     v("min_range_m", min_range_m);
     v("max_range_m", max_range_m);
+    v("no_echo_reading_m", no_echo_reading_m);
     v("noise_sigma_m", noise_sigma_m);
     v("dropout_probability", dropout_probability);
     v("false_echo_probability", false_echo_probability);

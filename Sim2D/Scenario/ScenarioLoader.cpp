@@ -166,6 +166,9 @@ void checkSensors(const Checker& c, const YAML::Node& root, const ScenarioSettin
   c.positive(sonar, "min_range_m", "sonar.min_range_m", s.sonar.min_range_m);
   if (s.sonar.max_range_m <= s.sonar.min_range_m)
     c.fail(sonar, "max_range_m", "sonar.max_range_m", "must exceed min_range_m");
+  if (!(s.sonar.no_echo_reading_m > s.sonar.max_range_m))
+    c.fail(sonar, "no_echo_reading_m", "sonar.no_echo_reading_m",
+           "must exceed max_range_m (no echo must not read as an obstacle)");
   c.probability(sonar, "dropout_probability", "sonar.dropout_probability",
                 s.sonar.dropout_probability);
   c.probability(sonar, "false_echo_probability", "sonar.false_echo_probability",

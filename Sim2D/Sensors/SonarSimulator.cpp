@@ -67,9 +67,9 @@ double SonarSimulator::corrupt(double range_m) {
   if (false_echo < settings_.false_echo_probability)
     return settings_.min_range_m +
            false_range * (settings_.false_echo_max_m - settings_.min_range_m);
-  if (std::isnan(range_m)) return kNaN;
+  if (std::isnan(range_m)) return settings_.no_echo_reading_m;
   const double measured = range_m + settings_.noise_sigma_m * noise;
-  if (measured > settings_.max_range_m) return kNaN;
+  if (measured > settings_.max_range_m) return settings_.no_echo_reading_m;
   // A sonar cannot measure nearer than its blind zone: it reports the blind-zone edge.
   return std::max(measured, settings_.min_range_m);
 }

@@ -103,6 +103,52 @@ TEST(ObstacleModel, SonarOnlyObstacleIsOnTheConeAxisWithWideTangentialUncertaint
             20.0 * radial.dot(o.position_covariance * radial));
 }
 
+TEST(ObstacleModel, CameraMeasurementInSonarFreeSpaceIsDroppedAndCounted) {
+  // VC claims a robot 0.4 m ahead-left where the left sonar reads nothing within its range:
+  // a false detection (the sonar is the trusted near sensor). Beyond the trusted free range,
+  // or when the sonar dropped out, the same measurement is kept.
+  auto run = [](double vc_distance_m, double left_free_m) {
+    Harness h;
+    for (int i = 0; i < 5; ++i) {
+      h.sonar.left_free_m = left_free_m;
+      h.sonar.right_free_m = left_free_m;
+      h.color.obstacles.push_back(Harness::seen(vc_distance_m, 0.2));
+      h.cycle();
+    }
+    return std::make_pair(h.out.obstacles.size(), h.model.contradictedTotal());
+  };
+  const auto contradicted = run(0.4, 1.5);
+  EXPECT_EQ(contradicted.first, 0U);
+  EXPECT_EQ(contradicted.second, 5);
+  const auto far = run(2.5, 1.5);
+  EXPECT_EQ(far.first, 1U);
+  EXPECT_EQ(far.second, 0);
+  const auto dropout = run(0.4, 0.0);
+  EXPECT_EQ(dropout.first, 1U);
+  EXPECT_EQ(dropout.second, 0);
+}
+
+TEST(ObstacleModel, CameraMeasurementBehindTheSonarEchoIsKept) {
+  // The left sonar's first echo is at 0.9 m: a VC robot at 1.0 m (its surface at the echo)
+  // agrees, it is not contradicted; one at 0.3 m in front of the echo is.
+  auto tracks = [](double vc_distance_m) {
+    Harness h;
+    for (int i = 0; i < 5; ++i) {
+      h.sonar.valid = true;
+      h.sonar.distance_m = 0.9;
+      h.sonar.side = SonarObstaclePercept::Side::left;
+      h.sonar.bearing_rad = 0.4363;
+      h.sonar.left_free_m = 0.9;
+      h.sonar.right_free_m = 1.5;
+      h.color.obstacles.push_back(Harness::seen(vc_distance_m, 0.45));
+      h.cycle();
+    }
+    return h.model.contradictedTotal();
+  };
+  EXPECT_EQ(tracks(1.0), 0);
+  EXPECT_EQ(tracks(0.3), 5);
+}
+
 TEST(ObstacleModel, StaleTracksAreRemoved) {
   Harness h;
   for (int i = 0; i < 5; ++i) {

@@ -65,6 +65,17 @@ TEST_F(SonarFixture, NaNAndTooNearAreRejectedAndCounted) {
   EXPECT_EQ(model.rejectedTotal(), 5);
 }
 
+TEST_F(SonarFixture, FreeRangeIsUpToTheEchoOrTheTrustedRangeAndNothingAfterADropout) {
+  auto p = run(0.8, 5.0);  // left echo at 0.8 m; right: nothing echoed
+  EXPECT_DOUBLE_EQ(p.left_free_m, 0.8);
+  EXPECT_DOUBLE_EQ(p.right_free_m, 1.5);  // beyond 1.5 m the sonar is not trusted
+  p = run(std::numeric_limits<double>::quiet_NaN(), 0.1);
+  EXPECT_DOUBLE_EQ(p.left_free_m, 0.0);   // dropout: nothing known
+  EXPECT_DOUBLE_EQ(p.right_free_m, 0.0);  // ringing: nothing known
+  EXPECT_DOUBLE_EQ(p.left_axis_rad, 0.4363);
+  EXPECT_DOUBLE_EQ(p.right_axis_rad, -0.4363);
+}
+
 TEST_F(SonarFixture, NoNewMeasurementGivesNoObstacle) {
   data.left_distance_m = 0.5;
   data.updated = false;

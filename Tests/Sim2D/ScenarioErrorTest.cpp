@@ -95,6 +95,10 @@ TEST(ScenarioErrors, InvalidValuesAreLocated) {
   EXPECT_EQ(loadError(replaced(kValid, "robot: 0}", "robot: 4}")).key(), "predicates[0].robot");
   EXPECT_EQ(loadError(replaced(kValid, "type: reach_target", "type: win")).key(),
             "predicates[0].type");
+  EXPECT_EQ(loadError(replaced(kValid, "duration_s: 10\n",
+                               "duration_s: 10\nsonar: {no_echo_reading_m: 1.0}\n"))
+                .key(),
+            "sonar.no_echo_reading_m");  // would read as an obstacle within range
 }
 
 TEST(ScenarioErrors, MalformedYamlAndMissingFile) {

@@ -19,6 +19,12 @@ Simulator sceneWithObstacle(double distance_m, double bearing_rad,
   return Simulator(s, test::noCognition());
 }
 
+/// Nothing echoed: the reading is the no-echo value beyond the range, not a dropout's NaN.
+bool noEcho(double reading_m) {
+  const SonarSettings defaults;
+  return reading_m == defaults.no_echo_reading_m && reading_m > defaults.max_range_m;
+}
+
 /// Range from the sensor (mount_forward_m ahead of the centre) to the obstacle's surface.
 double surfaceRange(double distance_m, double bearing_rad) {
   const Eigen::Vector2d c(distance_m * std::cos(bearing_rad), distance_m * std::sin(bearing_rad));
@@ -31,7 +37,7 @@ TEST(SonarSimulator, ObstacleInLeftConeIsSeenOnlyByLeftSensorAtItsRange) {
   const SonarData data = sim.measureSonar(0);
   ASSERT_TRUE(std::isfinite(data.left_distance_m));
   EXPECT_NEAR(data.left_distance_m, surfaceRange(1.0, bearing), 0.02);
-  EXPECT_TRUE(std::isnan(data.right_distance_m));
+  EXPECT_TRUE(noEcho(data.right_distance_m));
   EXPECT_TRUE(data.updated);
 }
 
@@ -39,7 +45,7 @@ TEST(SonarSimulator, ObstacleInRightConeIsSeenOnlyByRightSensor) {
   const double bearing = -40.0 * M_PI / 180.0;
   Simulator sim = sceneWithObstacle(0.8, bearing);
   const SonarData data = sim.measureSonar(0);
-  EXPECT_TRUE(std::isnan(data.left_distance_m));
+  EXPECT_TRUE(noEcho(data.left_distance_m));
   ASSERT_TRUE(std::isfinite(data.right_distance_m));
   EXPECT_NEAR(data.right_distance_m, surfaceRange(0.8, bearing), 0.02);
 }
@@ -51,13 +57,13 @@ TEST(SonarSimulator, ObstacleStraightAheadIsSeenByBoth) {
   EXPECT_NEAR(data.right_distance_m, surfaceRange(1.0, 0.0), 0.02);
 }
 
-TEST(SonarSimulator, NothingBeyondMaxRangeOrBehind) {
+TEST(SonarSimulator, NoEchoBeyondMaxRangeOrBehind) {
   Simulator far = sceneWithObstacle(2.0, 0.0);
-  EXPECT_TRUE(std::isnan(far.measureSonar(0).left_distance_m));
-  EXPECT_TRUE(std::isnan(far.measureSonar(0).right_distance_m));
+  EXPECT_TRUE(noEcho(far.measureSonar(0).left_distance_m));
+  EXPECT_TRUE(noEcho(far.measureSonar(0).right_distance_m));
   Simulator behind = sceneWithObstacle(0.6, M_PI);
-  EXPECT_TRUE(std::isnan(behind.measureSonar(0).left_distance_m));
-  EXPECT_TRUE(std::isnan(behind.measureSonar(0).right_distance_m));
+  EXPECT_TRUE(noEcho(behind.measureSonar(0).left_distance_m));
+  EXPECT_TRUE(noEcho(behind.measureSonar(0).right_distance_m));
 }
 
 TEST(SonarSimulator, SeesWallsAndBoxesButNotTheBall) {
@@ -73,7 +79,7 @@ TEST(SonarSimulator, SeesWallsAndBoxesButNotTheBall) {
   s.robots = {robotAt(0, 0.0, 0.0, 0.0), robotAt(1, -3.0, 2.7, M_PI / 2)};
   Simulator sim(s, test::noCognition());
   const SonarData robot0 = sim.measureSonar(0);
-  EXPECT_TRUE(std::isnan(robot0.left_distance_m)) << "the ball is below the sonar";
+  EXPECT_TRUE(noEcho(robot0.left_distance_m)) << "the ball is below the sonar";
   EXPECT_NEAR(robot0.right_distance_m, std::hypot(0.7 - 0.05, 0.55), 0.03);
   const SonarData robot1 = sim.measureSonar(1);
   EXPECT_NEAR(robot1.left_distance_m, 3.7 - 2.7 - 0.05, 0.03);

@@ -50,7 +50,25 @@ void ObstacleModel::addMeasurement(Scheme scheme, double distance_m, double bear
   measurements_.push_back(m);
 }
 
-void ObstacleModel::collectMeasurements(int& dropped) {
+bool ObstacleModel::contradictedBySonar(const SchemeMeasurement& m) const {
+  if (!params.sonar_free_space || m.scheme == Scheme::us || !m.bearing_known) return false;
+  const double std = params.abs_error_to_std * m.distance_error_m;
+  const double nearest_surface_m =
+      m.distance_m - params.obstacle_radius_m + params.sonar_contradiction_sigmas * std;
+  // The obstacle's body must reach this far into the cone for the sonar to surely see it.
+  const double inside = params.sonar_cone_half_width_rad +
+                        std::atan2(params.obstacle_radius_m, std::max(m.distance_m, 0.05)) -
+                        params.sonar_free_cone_margin_rad;
+  auto contradicts = [&](double axis_rad, double free_m) {
+    const double trusted = std::min(free_m, params.sonar_free_trust_m);
+    return std::abs(normalizeAngle(m.bearing_rad - axis_rad)) <= inside &&
+           nearest_surface_m < trusted - params.sonar_contradiction_margin_m;
+  };
+  return contradicts(sonar->left_axis_rad, sonar->left_free_m) ||
+         contradicts(sonar->right_axis_rad, sonar->right_free_m);
+}
+
+void ObstacleModel::collectMeasurements(int& dropped, int& contradicted) {
   measurements_.clear();
   if (sonar->valid) {
     const double half = sonar->side == SonarObstaclePercept::Side::both
@@ -62,6 +80,10 @@ void ObstacleModel::collectMeasurements(int& dropped) {
     addMeasurement(Scheme::vc, o.distance_m, o.bearing_rad, true, 0.0, dropped);
   for (const auto& o : features->obstacles)
     addMeasurement(Scheme::vm, o.distance_m, o.bearing_rad, true, 0.0, dropped);
+  const auto before = measurements_.size();
+  std::erase_if(measurements_, [&](const SchemeMeasurement& m) { return contradictedBySonar(m); });
+  contradicted = static_cast<int>(before - measurements_.size());
+  contradicted_total_ += contradicted;
 }
 
 Eigen::Matrix2d ObstacleModel::measurementCovariance(const FusedMeasurement& m, double radial_std,
@@ -272,7 +294,8 @@ void ObstacleModel::update(TrackedObstacles& out) {
 
   // 2. This frame's measurements, grouped and fused (Eq. 3).
   int dropped = 0;
-  collectMeasurements(dropped);
+  int contradicted = 0;
+  collectMeasurements(dropped, contradicted);
   const GroupingOptions grouping{params.grouping_gate};
   std::vector<FusedMeasurement> fused;
   for (const auto& group : groupMeasurements(measurements_, grouping))
@@ -372,8 +395,11 @@ void ObstacleModel::update(TrackedObstacles& out) {
     const Eigen::Vector2d radial = o.position_m.normalized();
     o.distance_std_m = std::sqrt(radial.dot(o.position_covariance * radial));
     o.temporally_corrected = track.corrected;
+    o.confirmed = track.updates >= params.confirmed_updates;
     out.obstacles.push_back(o);
   }
+  out.contradicted_measurements = contradicted;
+  out.contradicted_total += contradicted;
   out.dropped_measurements = dropped;
   out.dropped_total += dropped;
   out.temporal_corrections = temporal_corrections_;

@@ -28,14 +28,14 @@ struct ObstacleModelParameters {
   /// Tentative tracks (fewer than confirmed_updates updates) are removed after this long
   /// unseen: one-off false positives must not live on as predicted phantoms.
   double tentative_stale_time_s = 0.3;
-  int confirmed_updates = 5;
+  int confirmed_updates = 5;  ///< TrackedObstacle::confirmed from this many updates
   /// A track seen again after this long unseen restarts its velocity (0 +- initial std).
   double reacquire_after_s = 0.5;
   double camera_half_fov_rad = 0.42;  ///< horizontal, around the head yaw
   double camera_range_m = 4.0;        ///< obstacles beyond are not expected to be seen
   double sonar_range_m = 1.2;         ///< centre distance the sonar reliably sees within
   int max_tracks = 16;
-  int min_updates = 2;                 ///< tracks are reported after this many updates
+  int min_updates = 2;  ///< tracks are reported after this many updates (confirmed: see above)
   double acceleration_std_mps2 = 0.2;  ///< process noise (walking NAOs accelerate gently)
   double odometry_noise_fraction = 0.05;
   double initial_velocity_std_mps = 0.15;
@@ -52,6 +52,19 @@ struct ObstacleModelParameters {
   /// Nearer than this after the bias is removed is inside the robot: dropped and counted (a
   /// bias learned for another percept source must not put obstacles at the robot's centre).
   double min_distance_m = 0.2;
+  /// Negative information from the sonar: a camera measurement (VC, VM) inside a cone the sonar
+  /// reads as empty, clearly nearer than that cone's free range (its distance minus
+  /// sonar_contradiction_sigmas of its expected error, minus the obstacle's radius and the
+  /// margin), is a false detection; it is dropped and counted. The sonar is trusted for this
+  /// only up to sonar_free_trust_m (the paper trusts it to 1.5 m; a real NAO's sonar is reliable
+  /// to about 0.7 m), and only where the obstacle's body reaches sonar_free_cone_margin_rad into
+  /// a cone.
+  bool sonar_free_space = true;
+  double sonar_free_trust_m = 1.5;
+  double sonar_free_cone_margin_rad = 0.1;
+  double sonar_contradiction_sigmas = 2.0;
+  double sonar_contradiction_margin_m = 0.1;
+  double obstacle_radius_m = 0.12;  ///< a robot's surface is this much nearer than its centre
   bool temporal_cues = true;        ///< Eq. 4 distance correction
   double temporal_history_s = 3.0;  ///< how far back bearings are kept
   double temporal_min_baseline_m = 0.1;
@@ -95,6 +108,12 @@ struct ObstacleModelParameters {
     v("sonar_both_half_width_rad", sonar_both_half_width_rad);
     v("max_distance_m", max_distance_m);
     v("min_distance_m", min_distance_m);
+    v("sonar_free_space", sonar_free_space);
+    v("sonar_free_trust_m", sonar_free_trust_m);
+    v("sonar_free_cone_margin_rad", sonar_free_cone_margin_rad);
+    v("sonar_contradiction_sigmas", sonar_contradiction_sigmas);
+    v("sonar_contradiction_margin_m", sonar_contradiction_margin_m);
+    v("obstacle_radius_m", obstacle_radius_m);
     v("temporal_cues", temporal_cues);
     v("temporal_history_s", temporal_history_s);
     v("temporal_min_baseline_m", temporal_min_baseline_m);
@@ -135,6 +154,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   }
   /// Bootstrapped velocities rejected as implausible since start-up.
   [[nodiscard]] long rejectedVelocities() const { return rejected_velocities_; }
+  /// Camera measurements the sonar's free space contradicted, since start-up.
+  [[nodiscard]] long contradictedTotal() const { return contradicted_total_; }
   /// Tracks seen again after reacquire_after_s (their velocity restarted) since start-up.
   [[nodiscard]] long reacquisitions() const { return reacquisitions_; }
 
@@ -169,7 +190,9 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
     double last_bootstrap_s = -1e9;
   };
 
-  void collectMeasurements(int& dropped);
+  void collectMeasurements(int& dropped, int& contradicted);
+  /// Whether the sonar reads the place of this camera measurement as empty (see params).
+  [[nodiscard]] bool contradictedBySonar(const SchemeMeasurement& m) const;
   void addMeasurement(Scheme scheme, double distance_m, double bearing_rad, bool bearing_known,
                       double cone_half_width_rad, int& dropped);
   /// Radial and tangential std of a fused measurement, inflated by the velocities.
@@ -193,6 +216,7 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   int rejected_cues_ = 0;
   long rejected_velocities_ = 0;
   long reacquisitions_ = 0;
+  long contradicted_total_ = 0;
 };
 
 }  // namespace cuefusion

@@ -1,5 +1,6 @@
 #include "Modules/Sensing/SonarModel/SonarModel.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "Framework/ModuleRegistry.h"
@@ -15,11 +16,21 @@ bool SonarModel::accept(double distance_m, int& rejected) const {
   return false;
 }
 
+double SonarModel::freeRange(double distance_m) const {
+  // A reading is the first echo: the cone is empty up to it (but trusted only within range).
+  if (!std::isfinite(distance_m) || distance_m < params.min_range_m) return 0.0;
+  return std::min(distance_m, params.max_range_m);
+}
+
 void SonarModel::update(SonarObstaclePercept& out) {
   if (!sonar->updated) return;
   int rejected = 0;
   const bool left = accept(sonar->left_distance_m, rejected);
   const bool right = accept(sonar->right_distance_m, rejected);
+  out.left_axis_rad = params.left_axis_rad;
+  out.right_axis_rad = params.right_axis_rad;
+  out.left_free_m = freeRange(sonar->left_distance_m);
+  out.right_free_m = freeRange(sonar->right_distance_m);
   out.rejected_readings = rejected;
   rejected_total_ += rejected;
   if (!left && !right) return;

@@ -22,7 +22,8 @@ struct SonarModelParameters {
   }
 };
 
-/// Scheme US: turns the two chest sonar readings into the nearest obstacle and its side.
+/// Scheme US: turns the two chest sonar readings into the nearest obstacle and its side, and
+/// how far each cone is known to be empty.
 class SonarModel : public Module<SonarModelParameters> {
  public:
   Requires<SonarData> sonar{this};
@@ -34,6 +35,7 @@ class SonarModel : public Module<SonarModelParameters> {
 
  private:
   bool accept(double distance_m, int& rejected) const;
+  [[nodiscard]] double freeRange(double distance_m) const;
   long rejected_total_ = 0;
 };
 
