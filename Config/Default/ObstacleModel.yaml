@@ -30,6 +30,8 @@ sonar_free_cone_margin_rad: 0.1  # the body must reach this far into a cone
 sonar_contradiction_sigmas: 2.0
 sonar_contradiction_margin_m: 0.1
 obstacle_radius_m: 0.12
+merge_distance_m: 0.3  # tracks nearer than this are one obstacle (robots cannot overlap)
+occlusion_bearing_margin_rad: 0.05  # camera-only tracks hidden behind a nearer track are merged into it
 temporal_cues: true
 temporal_history_s: 3.0
 temporal_min_baseline_m: 0.1

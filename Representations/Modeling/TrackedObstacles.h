@@ -31,8 +31,9 @@ enum ObstacleScheme : unsigned { scheme_us = 1U, scheme_vc = 2U, scheme_vm = 4U 
 /// The obstacle model's tracks (kept across cycles by its provider).
 struct TrackedObstacles {
   std::vector<TrackedObstacle> obstacles;
-  int dropped_measurements = 0;       ///< bad measurements (NaN, negative distance) this cycle
-  long dropped_total = 0;             ///< ... since start-up
+  int dropped_measurements = 0;  ///< bad measurements (NaN, negative distance) this cycle
+  long dropped_total = 0;        ///< ... since start-up
+  int merged_tracks = 0;         ///< duplicates and occluded camera-only tracks merged this cycle
   int contradicted_measurements = 0;  ///< camera measurements in sonar free space this cycle
   long contradicted_total = 0;        ///< ... since start-up
   int temporal_corrections = 0;       ///< distances corrected by Eq. 4 this cycle

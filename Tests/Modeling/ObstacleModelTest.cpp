@@ -149,6 +149,48 @@ TEST(ObstacleModel, CameraMeasurementBehindTheSonarEchoIsKept) {
   EXPECT_EQ(tracks(0.3), 5);
 }
 
+TEST(ObstacleModel, DuplicateTracksOfOneRobotAreMerged) {
+  // The colour scheme splits one robot into two detections 0.12 m apart (head and body, say):
+  // robots cannot overlap, so it is one obstacle.
+  Harness h;
+  for (int i = 0; i < 8; ++i) {
+    h.color.obstacles.push_back(Harness::seen(1.5, 0.10));
+    h.color.obstacles.push_back(Harness::seen(1.5, 0.18));
+    h.cycle();
+  }
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  EXPECT_GT(h.model.mergedTotal(), 0);
+}
+
+TEST(ObstacleModel, CameraOnlyTrackHiddenBehindANearerOneIsMergedIntoIt) {
+  // Sonar and VC put a robot at 1.0 m; VM reports one at the same bearing at 1.9 m, where the
+  // camera cannot see past the nearer robot: VM's distance is wrong, the obstacle is one.
+  Harness h;
+  for (int i = 0; i < 8; ++i) {
+    h.sonar.valid = true;
+    h.sonar.distance_m = 1.0;
+    h.sonar.side = SonarObstaclePercept::Side::left;
+    h.sonar.bearing_rad = 0.4363;
+    h.color.obstacles.push_back(Harness::seen(1.0, 0.20));
+    h.features.obstacles.push_back(Harness::seen(3.2, 0.22));
+    h.cycle();
+  }
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  EXPECT_NEAR(h.out.obstacles[0].distance_m, 1.0, 0.1);
+}
+
+TEST(ObstacleModel, RobotsSideBySideStayTwoTracks) {
+  Harness h;
+  for (int i = 0; i < 8; ++i) {
+    h.color.obstacles.push_back(Harness::seen(1.5, 0.2));
+    h.color.obstacles.push_back(Harness::seen(1.5, -0.2));  // 0.6 m apart
+    h.color.obstacles.push_back(Harness::seen(3.0, 0.0));   // visible between and behind them
+    h.cycle();
+  }
+  EXPECT_EQ(h.out.obstacles.size(), 3U);
+  EXPECT_EQ(h.model.mergedTotal(), 0);
+}
+
 TEST(ObstacleModel, StaleTracksAreRemoved) {
   Harness h;
   for (int i = 0; i < 5; ++i) {

@@ -262,6 +262,57 @@ void ObstacleModel::bootstrapVelocity(Track& track) {
   track.last_bootstrap_s = frame->time_s;
 }
 
+int ObstacleModel::mergeTracks() {
+  // Established tracks absorb the others: more updates first, then the older (lower id).
+  std::vector<std::size_t> order(tracks_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (tracks_[a].updates != tracks_[b].updates) return tracks_[a].updates > tracks_[b].updates;
+    return tracks_[a].id < tracks_[b].id;
+  });
+  std::vector<bool> gone(tracks_.size(), false);
+  int merged = 0;
+  for (std::size_t oi = 0; oi < order.size(); ++oi) {
+    const std::size_t keep = order[oi];
+    if (gone[keep]) continue;
+    for (std::size_t oj = oi + 1; oj < order.size(); ++oj) {
+      const std::size_t other = order[oj];
+      if (gone[other]) continue;
+      const Eigen::Vector2d a = tracks_[keep].filter.position();
+      const Eigen::Vector2d b = tracks_[other].filter.position();
+      bool same = (a - b).norm() < params.merge_distance_m;
+      // Occlusion: the farther of the two, if only cameras saw it, is hidden by the nearer.
+      const bool other_farther = b.norm() > a.norm();
+      const Track& far = other_farther ? tracks_[other] : tracks_[keep];
+      const Eigen::Vector2d near = other_farther ? a : b;
+      const double half_width = std::atan2(params.obstacle_radius_m, std::max(near.norm(), 0.05)) +
+                                params.occlusion_bearing_margin_rad;
+      const double bearing_difference =
+          std::abs(normalizeAngle(std::atan2(a.y(), a.x()) - std::atan2(b.y(), b.x())));
+      if ((far.schemes & scheme_us) == 0U && bearing_difference <= half_width) same = true;
+      if (!same) continue;
+      // The nearer of an occluding pair is the obstacle; otherwise the established track.
+      std::size_t winner = keep;
+      std::size_t loser = other;
+      if (bearing_difference <= half_width && (a - b).norm() >= params.merge_distance_m &&
+          !other_farther) {
+        winner = other;
+        loser = keep;
+      }
+      tracks_[winner].schemes |= tracks_[loser].schemes;
+      tracks_[winner].updates = std::max(tracks_[winner].updates, tracks_[loser].updates);
+      tracks_[winner].last_seen_s =
+          std::max(tracks_[winner].last_seen_s, tracks_[loser].last_seen_s);
+      gone[loser] = true;
+      ++merged;
+      if (loser == keep) break;
+    }
+  }
+  std::size_t index = 0;
+  std::erase_if(tracks_, [&](const Track&) { return gone[index++]; });
+  return merged;
+}
+
 void ObstacleModel::update(TrackedObstacles& out) {
   const double now = frame->time_s;
   const double dt = last_time_s_ ? std::max(0.0, now - *last_time_s_) : 0.0;
@@ -377,7 +428,11 @@ void ObstacleModel::update(TrackedObstacles& out) {
     }
   }
 
-  // 5. Report.
+  // 5. Duplicates and occluded camera-only tracks join the obstacle they are.
+  const int merged = mergeTracks();
+  merged_total_ += merged;
+
+  // 6. Report.
   out.obstacles.clear();
   for (const auto& track : tracks_) {
     if (track.updates < params.min_updates) continue;
@@ -398,6 +453,7 @@ void ObstacleModel::update(TrackedObstacles& out) {
     o.confirmed = track.updates >= params.confirmed_updates;
     out.obstacles.push_back(o);
   }
+  out.merged_tracks = merged;
   out.contradicted_measurements = contradicted;
   out.contradicted_total += contradicted;
   out.dropped_measurements = dropped;

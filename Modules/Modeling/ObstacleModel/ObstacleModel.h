@@ -65,6 +65,12 @@ struct ObstacleModelParameters {
   double sonar_contradiction_sigmas = 2.0;
   double sonar_contradiction_margin_m = 0.1;
   double obstacle_radius_m = 0.12;  ///< a robot's surface is this much nearer than its centre
+  /// Two tracks nearer than this are one obstacle (robots cannot overlap): merged.
+  double merge_distance_m = 0.3;
+  /// A camera-only track behind a nearer track, within the nearer one's angular half-width
+  /// (obstacle_radius_m at its distance) plus this, is hidden from the camera by it: its
+  /// measurements were the nearer obstacle's with a wrong distance. Merged into it.
+  double occlusion_bearing_margin_rad = 0.05;
   bool temporal_cues = true;        ///< Eq. 4 distance correction
   double temporal_history_s = 3.0;  ///< how far back bearings are kept
   double temporal_min_baseline_m = 0.1;
@@ -114,6 +120,8 @@ struct ObstacleModelParameters {
     v("sonar_contradiction_sigmas", sonar_contradiction_sigmas);
     v("sonar_contradiction_margin_m", sonar_contradiction_margin_m);
     v("obstacle_radius_m", obstacle_radius_m);
+    v("merge_distance_m", merge_distance_m);
+    v("occlusion_bearing_margin_rad", occlusion_bearing_margin_rad);
     v("temporal_cues", temporal_cues);
     v("temporal_history_s", temporal_history_s);
     v("temporal_min_baseline_m", temporal_min_baseline_m);
@@ -156,6 +164,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   [[nodiscard]] long rejectedVelocities() const { return rejected_velocities_; }
   /// Camera measurements the sonar's free space contradicted, since start-up.
   [[nodiscard]] long contradictedTotal() const { return contradicted_total_; }
+  /// Tracks merged into another (duplicates, occluded camera-only tracks) since start-up.
+  [[nodiscard]] long mergedTotal() const { return merged_total_; }
   /// Tracks seen again after reacquire_after_s (their velocity restarted) since start-up.
   [[nodiscard]] long reacquisitions() const { return reacquisitions_; }
 
@@ -201,6 +211,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   /// Replaces the distance by Eq. 4's when that is more certain; returns the radial std used.
   double applyTemporalCue(Track& track, FusedMeasurement& m, double radial_std);
   void bootstrapVelocity(Track& track);
+  /// Merges duplicate and occluded tracks into the track they belong to; returns how many.
+  int mergeTracks();
   /// Whether a track at this robot-frame position should be seen by a camera or the sonar.
   [[nodiscard]] bool observable(const Eigen::Vector2d& position_m) const;
   [[nodiscard]] CueVelocity cueVelocity(const Track& track) const;
@@ -217,6 +229,7 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   long rejected_velocities_ = 0;
   long reacquisitions_ = 0;
   long contradicted_total_ = 0;
+  long merged_total_ = 0;
 };
 
 }  // namespace cuefusion
