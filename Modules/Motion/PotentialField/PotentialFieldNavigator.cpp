@@ -30,6 +30,18 @@ double majorAxisSigma(const Eigen::Matrix2d& covariance) {
   return std::sqrt(std::max(0.0, solver.eigenvalues().maxCoeff()));
 }
 
+/// Noisy track velocities: only the part that stands out of the std counts, and that is
+/// clipped to what a walking robot can do.
+Eigen::Vector2d significantVelocity(const FieldObstacle& o, const PotentialFieldParameters& p) {
+  const double raw_speed = o.velocity_mps.norm();
+  if (raw_speed <= 1e-9) return Eigen::Vector2d::Zero();
+  const Eigen::Vector2d along = o.velocity_mps / raw_speed;
+  const double std = std::sqrt(std::max(0.0, along.dot(o.velocity_covariance * along)));
+  const double speed =
+      std::min(std::max(0.0, raw_speed - p.velocity_sigmas * std), p.max_obstacle_speed_mps);
+  return o.velocity_mps * (speed / raw_speed);
+}
+
 Eigen::Vector2d unit(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
 
 /// Angular extent (relative to `reference_rad`) of a disc seen from the robot, clipped to
@@ -46,6 +58,19 @@ std::optional<std::pair<double, double>> extent(const Eigen::Vector2d& centre, d
 }
 
 }  // namespace
+
+double timeToContact(const PredictedObstacle& o, const Eigen::Vector2d& velocity) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d w = o.velocity_mps - velocity;  // the obstacle's motion relative to us
+  const double c = o.position_m.squaredNorm() - o.contact_distance_m * o.contact_distance_m;
+  const double b = o.position_m.dot(w);
+  if (c <= 0.0) return b < 0.0 ? 0.0 : kNever;  // within: closing is contact now
+  if (b >= 0.0) return kNever;                  // moving apart
+  const double a = w.squaredNorm();
+  const double discriminant = b * b - a * c;
+  if (a <= 1e-12 || discriminant <= 0.0) return kNever;  // passes outside
+  return (-b - std::sqrt(discriminant)) / a;
+}
 
 WalkCommand clipToWalkLimits(const WalkCommand& c, const PotentialFieldParameters& p) {
   if (!std::isfinite(c.vx_mps) || !std::isfinite(c.vy_mps) || !std::isfinite(c.omega_radps))
@@ -77,6 +102,85 @@ void PotentialFieldNavigator::commit(int id, PassSide side) {
   }
 }
 
+void PotentialFieldNavigator::predict(const PotentialFieldParameters& p,
+                                      const std::vector<FieldObstacle>& obstacles) {
+  predicted_.clear();
+  for (const auto& o : obstacles) {
+    if (!finite(o) || young(o, p)) continue;
+    const double inflation = std::min(p.max_uncertainty_inflation_m,
+                                      p.uncertainty_sigmas * majorAxisSigma(o.covariance));
+    predicted_.push_back({o.position_m, significantVelocity(o, p),
+                          p.robot_radius_m + p.obstacle_radius_m + p.vo_margin_m + inflation});
+  }
+}
+
+Eigen::Vector2d PotentialFieldNavigator::filterVelocity(const PotentialFieldParameters& p,
+                                                        const Eigen::Vector2d& wanted,
+                                                        double omega, double speed,
+                                                        NavigationStep& result) const {
+  const double horizon = std::max(p.vo_horizon_s, 0.1);
+  // Penalty of a velocity: the soonest predicted contact; while within an obstacle's contact
+  // distance and closing, also how fast it closes (so that leaving faster is better).
+  auto penalty = [&](const Eigen::Vector2d& v, double& contact_s) {
+    contact_s = std::numeric_limits<double>::infinity();
+    double closing = 0.0;
+    for (const auto& o : predicted_) {
+      const double t = timeToContact(o, v);
+      contact_s = std::min(contact_s, t);
+      if (t <= 0.0)
+        closing = std::max(closing, -o.position_m.normalized().dot(o.velocity_mps - v));
+    }
+    if (contact_s >= horizon) return 0.0;
+    return p.vo_weight_s * (1.0 / std::max(contact_s, 0.05) - 1.0 / horizon) +
+           closing / p.max_forward_mps;
+  };
+  double wanted_contact = 0.0;
+  const double wanted_penalty = penalty(wanted, wanted_contact);
+  result.time_to_contact_s = wanted_contact;
+  if (wanted_penalty <= 0.0) return wanted;
+
+  // Samples: standing, the wanted velocity slowed down, and vo_directions directions at a
+  // third, two thirds and all of what the ellipse leaves after omega (times speed).
+  const double rotation_share = std::pow(omega / p.max_turn_radps, 2);
+  const double left = std::sqrt(std::max(0.0, 1.0 - rotation_share)) * speed;
+  std::vector<Eigen::Vector2d> samples{Eigen::Vector2d::Zero(), 0.5 * wanted, 0.25 * wanted};
+  const int directions = std::max(4, p.vo_directions);
+  for (int k = 0; k < directions; ++k) {
+    const Eigen::Vector2d d = unit(2.0 * kPi * k / directions);
+    const double ax = d.x() >= 0.0 ? p.max_forward_mps : p.max_backward_mps;
+    const double reach = left / std::sqrt(std::pow(d.x() / ax, 2) +
+                                          std::pow(d.y() / p.max_sideways_mps, 2));
+    for (double share : {1.0 / 3.0, 2.0 / 3.0, 1.0}) samples.push_back(d * (reach * share));
+  }
+  Eigen::Vector2d best = wanted;
+  double best_cost = wanted_penalty;
+  double best_contact = wanted_contact;
+  for (const auto& v : samples) {
+    double contact_s = 0.0;
+    const double cost = (v - wanted).norm() / p.max_forward_mps + penalty(v, contact_s);
+    if (cost < best_cost - 1e-12) {
+      best = v;
+      best_cost = cost;
+      best_contact = contact_s;
+    }
+  }
+  result.evading = best != wanted;
+  result.time_to_contact_s = best_contact;
+  return best;
+}
+
+NavigationStep PotentialFieldNavigator::stand(const PotentialFieldParameters& p,
+                                              const std::vector<FieldObstacle>& obstacles) {
+  predict(p, obstacles);
+  NavigationStep result;
+  if (const auto back_off = safetyBackOff(p, obstacles)) result = *back_off;
+  if (!p.velocity_filter) return result;
+  const Eigen::Vector2d wanted(result.command.vx_mps, result.command.vy_mps);
+  const Eigen::Vector2d v = filterVelocity(p, wanted, 0.0, 1.0, result);
+  result.command = clipToWalkLimits({v.x(), v.y(), 0.0}, p);
+  return result;
+}
+
 std::vector<PotentialFieldNavigator::Disc> PotentialFieldNavigator::makeDiscs(
     const PotentialFieldParameters& p, const std::vector<FieldObstacle>& obstacles) {
   std::vector<Disc> discs;
@@ -91,23 +195,12 @@ std::vector<PotentialFieldNavigator::Disc> PotentialFieldNavigator::makeDiscs(
         distance > 1e-6 ? Eigen::Vector2d(o.position_m / distance) : Eigen::Vector2d::UnitX();
     const double inflation = std::min(p.max_uncertainty_inflation_m,
                                       p.uncertainty_sigmas * majorAxisSigma(o.covariance));
-    // Noisy track velocities: only the part that stands out of the std counts, and that is
-    // clipped to what a walking robot can do.
-    const double raw_speed = o.velocity_mps.norm();
-    double speed = raw_speed;
-    if (raw_speed > 1e-9) {
-      const Eigen::Vector2d along = o.velocity_mps / raw_speed;
-      const double std = std::sqrt(std::max(0.0, along.dot(o.velocity_covariance * along)));
-      speed = std::max(0.0, raw_speed - p.velocity_sigmas * std);
-    }
-    speed = std::min(speed, p.max_obstacle_speed_mps);
-    const Eigen::Vector2d velocity = raw_speed > 1e-9
-                                         ? Eigen::Vector2d(o.velocity_mps * (speed / raw_speed))
-                                         : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d velocity = significantVelocity(o, p);
     // Only the obstacle's own approach counts: the robot's motion is what the field steers.
     const double closing = std::max(0.0, -velocity.dot(towards));
     const double base = p.robot_radius_m + p.clearance_margin_m + p.obstacle_radius_m + inflation;
-    discs.push_back({o.id, o.position_m, base + p.approach_time_s * closing, false});
+    discs.push_back(
+        {o.id, o.position_m, base + p.approach_time_s * closing, false, velocity, base});
     // A moving obstacle also blocks where it will be until the robot could get there: its
     // swept path, sampled as discs, so that a crossing robot is passed behind.
     if (velocity.norm() < 0.02) continue;
@@ -115,7 +208,8 @@ std::vector<PotentialFieldNavigator::Disc> PotentialFieldNavigator::makeDiscs(
         std::min(p.prediction_time_s, std::max(0.0, distance - base) / p.max_forward_mps);
     const double step = std::max(p.prediction_step_s, 0.05);  // a zero step would never end
     for (double t = step; t < until_s + step; t += step)
-      discs.push_back({o.id, o.position_m + velocity * std::min(t, until_s), base, true});
+      discs.push_back({o.id, o.position_m + velocity * std::min(t, until_s), base, true,
+                       Eigen::Vector2d::Zero(), base});
   }
   return discs;
 }
@@ -279,11 +373,11 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
   releaseSides(p, target_robot);
   const double speed = std::clamp(std::isfinite(speed_fraction) ? speed_fraction : 0.0, 0.0, 1.0);
 
-  if (const auto back_off = safetyBackOff(p, obstacles)) {
-    result = *back_off;
+  if (safetyBackOff(p, obstacles)) {
     progress_.clear();
-    return result;
+    return stand(p, obstacles);
   }
+  predict(p, obstacles);
 
   const double distance = target_robot.norm();
   if (!target_robot.allFinite() || distance < p.arrival_distance_m) {
@@ -301,15 +395,37 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
     offset = std::clamp(offset, -p.max_detour_rad, p.max_detour_rad);
   }
   const double attraction = std::min(1.0, distance / p.slow_down_distance_m);
-  Eigen::Vector2d force = attraction * unit(target_angle + offset);
+  const Eigen::Vector2d attraction_direction = unit(target_angle + offset);
+  Eigen::Vector2d force = attraction * attraction_direction;
+  // The robot's velocity if it followed the attraction (for predicted repulsion).
+  const double attraction_reach =
+      1.0 / std::sqrt(std::pow(attraction_direction.x() /
+                                   (attraction_direction.x() >= 0.0 ? p.max_forward_mps
+                                                                    : p.max_backward_mps),
+                               2) +
+                      std::pow(attraction_direction.y() / p.max_sideways_mps, 2));
+  const Eigen::Vector2d attraction_velocity =
+      attraction_direction * (attraction_reach * attraction * speed);
   for (const auto& d : discs_) {
     if (d.predicted) continue;
-    const double clearance = d.centre.norm() - d.radius;
+    Eigen::Vector2d from = d.centre;  // where the obstacle repels from (robot frame)
+    double clearance = d.centre.norm() - d.radius;
+    if (p.predicted_repulsion && d.velocity.norm() >= 0.02) {
+      // Closest approach of the relative motion within the horizon.
+      const Eigen::Vector2d w = d.velocity - attraction_velocity;
+      const double t = w.squaredNorm() > 1e-12
+                           ? std::clamp(-d.centre.dot(w) / w.squaredNorm(), 0.0,
+                                        std::max(p.vo_horizon_s, 0.0))
+                           : 0.0;
+      from = d.centre + w * t;
+      if (from.norm() < 1e-6) from = d.centre;
+      clearance = from.norm() - d.base_radius;
+    }
     if (clearance >= p.influence_clearance_m) continue;
     const double magnitude = std::min(
         p.max_repulsion,
         p.repulsion_gain * (1.0 / std::max(clearance, 1e-2) - 1.0 / p.influence_clearance_m));
-    force -= magnitude * d.centre.normalized();
+    force -= magnitude * from.normalized();
   }
   if (force.norm() < 1e-9) return result;
   result.direction = force.normalized();
@@ -317,8 +433,11 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
   // Turn to face the walk direction, low-pass filtered so that the body (and the camera)
   // does not swing with every change of the field; translation follows the field at once
   // and gets what the ellipsoid leaves.
-  const double wanted =
-      normalizeAngle(heading_rad + std::atan2(result.direction.y(), result.direction.x()));
+  const double walk_angle = std::atan2(result.direction.y(), result.direction.x());
+  const double facing_offset =
+      std::clamp(normalizeAngle(walk_angle - target_angle), -p.max_facing_offset_rad,
+                 p.max_facing_offset_rad);
+  const double wanted = normalizeAngle(heading_rad + target_angle + facing_offset);
   if (!facing_rad_ || dt <= 0.0 || dt > 0.5) {
     facing_rad_ = wanted;
   } else {
@@ -334,8 +453,20 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
                                        std::pow(result.direction.y() / p.max_sideways_mps, 2));
   const double magnitude =
       along * std::sqrt(std::max(0.0, 1.0 - rotation_share)) * std::min(1.0, force.norm()) * speed;
-  const Eigen::Vector2d v = result.direction * magnitude;
-  result.command = clipToWalkLimits({v.x(), v.y(), omega}, p);
+  Eigen::Vector2d v = result.direction * magnitude;
+  double turn = omega;
+  if (p.velocity_filter) {
+    // A contact predicted soon: no turning, so that all of the ellipse is left for walking.
+    v = filterVelocity(p, v, turn, speed, result);
+    if (result.evading && result.time_to_contact_s < p.vo_urgent_s) {
+      turn = 0.0;
+      NavigationStep urgent = result;
+      v = filterVelocity(p, result.direction * magnitude, 0.0, speed, urgent);
+      result.evading = urgent.evading;
+      result.time_to_contact_s = urgent.time_to_contact_s;
+    }
+  }
+  result.command = clipToWalkLimits({v.x(), v.y(), turn}, p);
   return result;
 }
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <limits>
 #include <map>
 #include <optional>
 #include <utility>
@@ -41,7 +42,21 @@ struct NavigationStep {
   bool safety_stop = false;  ///< an obstacle is inside the safety radius: backing off
   bool detouring = false;    ///< aiming past a blocking cluster's edge
   bool escaping = false;     ///< stagnation detected: escape rotation active
+  bool evading = false;      ///< the velocity filter chose another velocity than the field's
+  /// Predicted time to the first contact at the chosen velocity (infinity: none in the horizon).
+  double time_to_contact_s = std::numeric_limits<double>::infinity();
 };
+
+/// An obstacle as the velocity filter predicts it: constant velocity, contact distance.
+struct PredictedObstacle {
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< robot frame
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
+  double contact_distance_m = 0.0;  ///< centre distance that counts as contact
+};
+
+/// Time until a robot walking at `velocity` comes within the contact distance of `o` (both
+/// at constant velocity); 0 if it is within it and closing, infinity if that never happens.
+double timeToContact(const PredictedObstacle& o, const Eigen::Vector2d& velocity);
 
 /// Scales (vx, vy, omega) uniformly into the walking engine's ellipsoid
 /// (vx/ax)^2 + (vy/ay)^2 + (omega/aw)^2 <= 1, ax depending on the sign of vx.
@@ -64,6 +79,12 @@ class PotentialFieldNavigator {
   [[nodiscard]] std::optional<NavigationStep> safetyBackOff(
       const PotentialFieldParameters& p, const std::vector<FieldObstacle>& obstacles) const;
 
+  /// One step of a robot that is to stand: the safety back-off if an obstacle is inside the
+  /// safety radius, else standing; either way through the velocity filter, so that a standing
+  /// robot also steps out of an approaching obstacle's path.
+  NavigationStep stand(const PotentialFieldParameters& p,
+                       const std::vector<FieldObstacle>& obstacles);
+
   /// Forgets progress history and escapes (committed sides are kept: they are about
   /// obstacles, not about the target).
   void resetProgress();
@@ -83,7 +104,10 @@ class PotentialFieldNavigator {
     Eigen::Vector2d centre;
     double radius;  ///< robot radius + margin + effective obstacle radius
     bool predicted;
+    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< significant velocity (present disc)
+    double base_radius = 0.0;                            ///< radius without approach inflation
   };
+  void predict(const PotentialFieldParameters& p, const std::vector<FieldObstacle>& obstacles);
   std::vector<Disc> makeDiscs(const PotentialFieldParameters& p,
                               const std::vector<FieldObstacle>& obstacles);
   void releaseSides(const PotentialFieldParameters& p, const Eigen::Vector2d& target_robot);
@@ -91,8 +115,13 @@ class PotentialFieldNavigator {
                       double target_distance, bool& detouring);
   void updateStagnation(const PotentialFieldParameters& p, double time_s, double distance);
   void commit(int id, PassSide side);
+  /// The velocity filter: the sampled velocity (within the ellipse left by omega, scaled by
+  /// speed) nearest to `wanted` with the smallest predicted-contact penalty.
+  Eigen::Vector2d filterVelocity(const PotentialFieldParameters& p, const Eigen::Vector2d& wanted,
+                                 double omega, double speed, NavigationStep& result) const;
 
   std::vector<Disc> discs_;
+  std::vector<PredictedObstacle> predicted_;
   std::map<int, PassSide> sides_;
   std::deque<std::pair<double, double>> progress_;  ///< (time, target distance)
   std::optional<double> escape_until_s_;

@@ -26,6 +26,11 @@ struct PotentialFieldParameters {
   double influence_clearance_m = 0.5;  ///< repulsion acts while the clearance is below this
   double repulsion_gain = 0.04;        ///< Khatib gain: gain * (1/clearance - 1/influence)
   double max_repulsion = 4.0;          ///< cap (attraction has magnitude 1)
+  /// A moving obstacle repels from where it will be nearest to the robot (both at constant
+  /// velocity, the robot at its attraction's velocity, within vo_horizon_s), not from where it
+  /// is: a walker passing by does not push the robot along, one about to cross its way
+  /// pushes it off the walker's path.
+  bool predicted_repulsion = true;
   // Detour around obstacles in the way, with a committed side (hysteresis).
   double detour_lookahead_m = 2.0;   ///< clusters with a larger clearance are ignored
   double edge_offset_rad = 0.12;     ///< aim this far beyond a blocking cluster's edge
@@ -47,6 +52,18 @@ struct PotentialFieldParameters {
   double turn_gain = 1.0;               ///< omega = gain * heading error of the walk direction
   double max_turn_share = 0.7;          ///< of max_turn_radps, so that some translation is left
   double facing_time_constant_s = 0.5;  ///< low-pass of the direction the body turns to
+  /// The body faces the walk direction, but at most this far from the target direction; the
+  /// rest of a detour is walked sideways (the NAO walks omnidirectionally), so that it does
+  /// not turn away from the target (and its sonars and path) for every detour.
+  double max_facing_offset_rad = 3.15;
+  // Velocity-obstacle filter: the walk velocity is chosen among sampled ones by its distance
+  // to the field's velocity plus a penalty for a predicted contact (constant velocities).
+  bool velocity_filter = true;       ///< false: the field's velocity as it is
+  double vo_horizon_s = 3.0;         ///< contacts predicted later than this cost nothing
+  double vo_weight_s = 1.0;          ///< penalty = weight * (1/time to contact - 1/horizon)
+  double vo_margin_m = 0.06;         ///< contact: footprints nearer than this (+ uncertainty)
+  int vo_directions = 24;            ///< sampled walk directions (each at 3 speeds)
+  double vo_urgent_s = 1.5;  ///< contact predicted sooner: no turning (all the ellipse to walk)
 
   template <class V>
   void visit(V& v) {
@@ -66,6 +83,7 @@ struct PotentialFieldParameters {
     v("influence_clearance_m", influence_clearance_m);
     v("repulsion_gain", repulsion_gain);
     v("max_repulsion", max_repulsion);
+    v("predicted_repulsion", predicted_repulsion);
     v("detour_lookahead_m", detour_lookahead_m);
     v("edge_offset_rad", edge_offset_rad);
     v("release_clearance_m", release_clearance_m);
@@ -83,6 +101,13 @@ struct PotentialFieldParameters {
     v("turn_gain", turn_gain);
     v("max_turn_share", max_turn_share);
     v("facing_time_constant_s", facing_time_constant_s);
+    v("max_facing_offset_rad", max_facing_offset_rad);
+    v("velocity_filter", velocity_filter);
+    v("vo_horizon_s", vo_horizon_s);
+    v("vo_weight_s", vo_weight_s);
+    v("vo_margin_m", vo_margin_m);
+    v("vo_directions", vo_directions);
+    v("vo_urgent_s", vo_urgent_s);
   }
 };
 

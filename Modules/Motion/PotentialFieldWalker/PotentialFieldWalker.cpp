@@ -15,10 +15,8 @@ void PotentialFieldWalker::update(WalkRequest& out) {
   if (motion->mode != MotionRequest::Mode::walk_to_target) {
     // Standing is not an excuse to be walked into: back off from what comes too close.
     navigator_.resetProgress();
-    if (const auto back_off = navigator_.safetyBackOff(params, field_obstacles_)) {
-      last_step_ = *back_off;
-      out = {back_off->command.vx_mps, back_off->command.vy_mps, back_off->command.omega_radps};
-    }
+    last_step_ = navigator_.stand(params, field_obstacles_);
+    out = {last_step_.command.vx_mps, last_step_.command.vy_mps, last_step_.command.omega_radps};
     return;
   }
   const Pose2D& target = motion->target_field;
