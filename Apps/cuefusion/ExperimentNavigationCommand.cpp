@@ -9,6 +9,7 @@
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
 #include "Representations/Modeling/TrackedObstacles.h"
+#include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Motion/WalkRequest.h"
 #include "Representations/Sim2D/GroundTruth.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
@@ -61,10 +62,13 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
       Blackboard& bb = sim.cognition(robot.id)->blackboard();
       const Pose2D pose = sim.robotPose(robot.id);
       const WalkRequest& w = bb.get<WalkRequest>();
-      std::fprintf(stderr, "trace %s %llu t %.1f pose %.2f %.2f %.2f walk %.2f %.2f %.2f |",
+      const double head_yaw =
+          bb.get<JointAngles>().head_yaw_rad;
+      std::fprintf(stderr,
+                   "trace %s %llu t %.1f pose %.2f %.2f %.2f walk %.2f %.2f %.2f head %.2f |",
                    policy.c_str(), static_cast<unsigned long long>(seed), sim.time_s(),
                    pose.translation_m.x(), pose.translation_m.y(), pose.rotation_rad, w.vx_mps,
-                   w.vy_mps, w.omega_radps);
+                   w.vy_mps, w.omega_radps, head_yaw);
       for (const auto& o : bb.get<TrackedObstacles>().obstacles)
         std::fprintf(stderr, " T%d(%.2f %.2f v %.2f %.2f u%d)", o.id, o.position_m.x(),
                      o.position_m.y(), o.velocity_mps.x(), o.velocity_mps.y(), o.updates);

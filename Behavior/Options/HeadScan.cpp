@@ -9,7 +9,9 @@
 namespace cuefusion {
 
 HeadScan::HeadScan(const BehaviorWorld& world, const HeadScanParameters& parameters)
-    : StateOption("HeadScan", {"sweep", "look_at_obstacle"}), world_(world), params_(parameters) {}
+    : StateOption("HeadScan", {"sweep", "look_at_obstacle", "glance"}),
+      world_(world),
+      params_(parameters) {}
 
 double HeadScan::walkingDirection() const {
   const MotionRequest& motion = *world_.motion;
@@ -29,17 +31,64 @@ const TrackedObstacle* HeadScan::nearestObstacle() const {
   return nearest;
 }
 
+const TrackedObstacle* HeadScan::target() {
+  const double now = world_.frame->time_s;
+  const TrackedObstacle* kept = nullptr;
+  const TrackedObstacle* stalest = nullptr;
+  double stalest_score = 0.0;
+  for (const auto& o : world_.obstacles->obstacles) {
+    if (!o.position_m.allFinite()) continue;
+    const double distance = o.position_m.norm();
+    if (distance > params_.release_obstacle_m) continue;
+    if (o.id == target_id_) kept = &o;
+    const double unseen = now - o.last_seen_s;
+    if (distance > params_.near_obstacle_m || unseen < params_.refresh_after_s) continue;
+    const double score = unseen / std::max(distance, 0.3);
+    if (stalest == nullptr || score > stalest_score) {
+      stalest = &o;
+      stalest_score = score;
+    }
+  }
+  const TrackedObstacle* chosen = nullptr;
+  if (kept != nullptr && now - target_since_s_ < params_.min_target_s)
+    chosen = kept;
+  else if (stalest != nullptr)
+    chosen = stalest;
+  else
+    chosen = nearestObstacle();
+  if (chosen != nullptr && chosen->id != target_id_) {
+    target_id_ = chosen->id;
+    target_since_s_ = now;
+  }
+  return chosen;
+}
+
+double HeadScan::glanceDuration() const {
+  return params_.glance_yaw_rad / std::max(params_.speed_radps, 0.1) + params_.glance_hold_s;
+}
+
 std::optional<HeadScanState> HeadScan::next() {
   const TrackedObstacle* nearest = nearestObstacle();
   const double distance = nearest != nullptr ? nearest->position_m.norm() : 1e9;
+  const double now = world_.frame->time_s;
+  const bool glance_due =
+      params_.glance_interval_s > 0.0 && now - last_glance_s_ >= params_.glance_interval_s;
   switch (state()) {
     case HeadScanState::sweep:
+      if (glance_due) return HeadScanState::glance;
       if (distance < params_.near_obstacle_m) return HeadScanState::look_at_obstacle;
       return std::nullopt;
     case HeadScanState::look_at_obstacle:
+      if (glance_due && stateTime() >= params_.min_look_s) return HeadScanState::glance;
       if (distance > params_.release_obstacle_m && stateTime() >= params_.min_look_s)
         return HeadScanState::sweep;
       return std::nullopt;
+    case HeadScanState::glance:
+      if (stateTime() < glanceDuration()) return std::nullopt;
+      last_glance_s_ = now;
+      glance_side_ = -glance_side_;
+      return distance < params_.near_obstacle_m ? HeadScanState::look_at_obstacle
+                                                : HeadScanState::sweep;
   }
   return std::nullopt;
 }
@@ -50,7 +99,12 @@ void HeadScan::action(OptionCycle& /*cycle*/) {
   head.speed_radps = params_.speed_radps;
   const double walking = std::clamp(walkingDirection(), -params_.max_yaw_rad, params_.max_yaw_rad);
   double yaw = walking;
-  const TrackedObstacle* nearest = nearestObstacle();
+  if (state() == HeadScanState::glance) {
+    head.yaw_rad = std::clamp(glance_side_ * params_.glance_yaw_rad, -params_.look_max_yaw_rad,
+                              params_.look_max_yaw_rad);
+    return;
+  }
+  const TrackedObstacle* nearest = state() == HeadScanState::look_at_obstacle ? target() : nullptr;
   if (state() == HeadScanState::look_at_obstacle && nearest != nullptr) {
     const double bearing = std::atan2(nearest->position_m.y(), nearest->position_m.x());
     // Its side towards the path, so both stay in the image.

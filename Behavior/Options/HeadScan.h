@@ -17,6 +17,16 @@ struct HeadScanParameters {
   double side_offset_rad = 0.25;    ///< aim at the obstacle's side towards the path
   /// Yaw limit while looking at a near obstacle (it may be beside the robot; NAO limit 2.08).
   double look_max_yaw_rad = 2.0;
+  /// Among the tracks nearer than near_obstacle_m, the one unseen longest (per metre of
+  /// distance) is looked at once it is unseen this long; else the nearest.
+  double refresh_after_s = 0.5;
+  double min_target_s = 0.3;  ///< keep looking at one track at least this long
+  /// Every glance_interval_s (0: never) the head looks to one side (alternating) at
+  /// glance_yaw_rad for glance_hold_s: walkers beside and behind are outside the camera and
+  /// the sonar cones otherwise.
+  double glance_interval_s = 0.0;
+  double glance_yaw_rad = 1.8;
+  double glance_hold_s = 0.3;
   template <class V>
   void visit(V& v) {
     v("sweep_amplitude_rad", sweep_amplitude_rad);
@@ -29,11 +39,16 @@ struct HeadScanParameters {
     v("min_look_s", min_look_s);
     v("side_offset_rad", side_offset_rad);
     v("look_max_yaw_rad", look_max_yaw_rad);
+    v("refresh_after_s", refresh_after_s);
+    v("min_target_s", min_target_s);
+    v("glance_interval_s", glance_interval_s);
+    v("glance_yaw_rad", glance_yaw_rad);
+    v("glance_hold_s", glance_hold_s);
   }
 };
 
 /// States of HeadScan.
-enum class HeadScanState { sweep, look_at_obstacle };
+enum class HeadScanState { sweep, look_at_obstacle, glance };
 
 /// Keeps the path ahead in view: sweeps the head yaw across the walking direction and, when
 /// a tracked obstacle is near, looks at its side that faces the path. Reads the
@@ -47,6 +62,15 @@ class HeadScan : public StateOption<HeadScanState> {
   void action(OptionCycle& cycle) override;
   [[nodiscard]] double walkingDirection() const;
   [[nodiscard]] const TrackedObstacle* nearestObstacle() const;
+  /// The near track to look at: the one kept for min_target_s, else the stalest (if unseen
+  /// for refresh_after_s), else the nearest.
+  const TrackedObstacle* target();
+  [[nodiscard]] double glanceDuration() const;
+
+  int target_id_ = -1;
+  double target_since_s_ = -1e9;
+  double last_glance_s_ = 0.0;
+  double glance_side_ = 1.0;  ///< +1 left, -1 right (alternates)
 
   const BehaviorWorld& world_;
   const HeadScanParameters& params_;

@@ -14,3 +14,8 @@ head_scan:
   min_look_s: 0.5
   side_offset_rad: 0.25
   look_max_yaw_rad: 2.0  # while looking at a near obstacle (it may be beside the robot)
+  refresh_after_s: 0.5  # a near track unseen this long is looked at (the stalest per metre first)
+  min_target_s: 0.3  # keep looking at one track at least this long
+  glance_interval_s: 0.0  # look to a side (alternating) this often; 0: never (navigation scenes: 1.5)
+  glance_yaw_rad: 1.8
+  glance_hold_s: 0.3
