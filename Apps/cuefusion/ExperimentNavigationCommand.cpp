@@ -8,8 +8,8 @@
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
-#include "Representations/Modeling/TrackedObstacles.h"
 #include "Representations/Infrastructure/JointAngles.h"
+#include "Representations/Modeling/TrackedObstacles.h"
 #include "Representations/Motion/WalkRequest.h"
 #include "Representations/Sim2D/GroundTruth.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
@@ -62,8 +62,7 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
       Blackboard& bb = sim.cognition(robot.id)->blackboard();
       const Pose2D pose = sim.robotPose(robot.id);
       const WalkRequest& w = bb.get<WalkRequest>();
-      const double head_yaw =
-          bb.get<JointAngles>().head_yaw_rad;
+      const double head_yaw = bb.get<JointAngles>().head_yaw_rad;
       std::fprintf(stderr,
                    "trace %s %llu t %.1f pose %.2f %.2f %.2f walk %.2f %.2f %.2f head %.2f |",
                    policy.c_str(), static_cast<unsigned long long>(seed), sim.time_s(),

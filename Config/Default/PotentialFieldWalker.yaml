@@ -32,7 +32,7 @@ max_turn_radps: 1.0
 turn_gain: 1.0  # omega = gain * heading error of the walk direction
 max_turn_share: 0.7  # of max_turn_radps, so that some translation is left
 facing_time_constant_s: 0.5  # low-pass of the direction the body turns to
-max_facing_offset_rad: 3.15  # body faces the walk direction at most this far from the target's (3.15: no limit)
+max_facing_offset_rad: 0.6  # body faces the walk direction at most this far from the target's; the rest is walked sideways
 predicted_repulsion: true  # a moving obstacle repels from its predicted closest approach, not its position
 velocity_filter: true  # walk velocity chosen among samples: near the field's, no predicted contact
 vo_horizon_s: 3.0  # contacts predicted later than this cost nothing
@@ -40,3 +40,6 @@ vo_weight_s: 1.0  # penalty = weight * (1/time to contact - 1/horizon); distance
 vo_margin_m: 0.06  # contact: footprints nearer than this (+ the track's uncertainty)
 vo_directions: 24  # sampled directions, each at 1/3, 2/3 and all of the ellipse
 vo_urgent_s: 1.5  # contact predicted sooner: no turning, all of the ellipse for walking
+boundary_half_x_m: 5.2  # carpet edges (field frame half sizes, 10.4 x 7.4 m) are obstacles too; 0: none
+boundary_half_y_m: 3.7
+boundary_influence_m: 1.0  # an edge nearer than this is a still obstacle just beyond it

@@ -115,8 +115,8 @@ void PotentialFieldNavigator::predict(const PotentialFieldParameters& p,
 }
 
 Eigen::Vector2d PotentialFieldNavigator::filterVelocity(const PotentialFieldParameters& p,
-                                                        const Eigen::Vector2d& wanted,
-                                                        double omega, double speed,
+                                                        const Eigen::Vector2d& wanted, double omega,
+                                                        double speed,
                                                         NavigationStep& result) const {
   const double horizon = std::max(p.vo_horizon_s, 0.1);
   // Penalty of a velocity: the soonest predicted contact; while within an obstacle's contact
@@ -127,8 +127,7 @@ Eigen::Vector2d PotentialFieldNavigator::filterVelocity(const PotentialFieldPara
     for (const auto& o : predicted_) {
       const double t = timeToContact(o, v);
       contact_s = std::min(contact_s, t);
-      if (t <= 0.0)
-        closing = std::max(closing, -o.position_m.normalized().dot(o.velocity_mps - v));
+      if (t <= 0.0) closing = std::max(closing, -o.position_m.normalized().dot(o.velocity_mps - v));
     }
     if (contact_s >= horizon) return 0.0;
     return p.vo_weight_s * (1.0 / std::max(contact_s, 0.05) - 1.0 / horizon) +
@@ -148,8 +147,8 @@ Eigen::Vector2d PotentialFieldNavigator::filterVelocity(const PotentialFieldPara
   for (int k = 0; k < directions; ++k) {
     const Eigen::Vector2d d = unit(2.0 * kPi * k / directions);
     const double ax = d.x() >= 0.0 ? p.max_forward_mps : p.max_backward_mps;
-    const double reach = left / std::sqrt(std::pow(d.x() / ax, 2) +
-                                          std::pow(d.y() / p.max_sideways_mps, 2));
+    const double reach =
+        left / std::sqrt(std::pow(d.x() / ax, 2) + std::pow(d.y() / p.max_sideways_mps, 2));
     for (double share : {1.0 / 3.0, 2.0 / 3.0, 1.0}) samples.push_back(d * (reach * share));
   }
   Eigen::Vector2d best = wanted;
@@ -399,9 +398,9 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
   Eigen::Vector2d force = attraction * attraction_direction;
   // The robot's velocity if it followed the attraction (for predicted repulsion).
   const double attraction_reach =
-      1.0 / std::sqrt(std::pow(attraction_direction.x() /
-                                   (attraction_direction.x() >= 0.0 ? p.max_forward_mps
-                                                                    : p.max_backward_mps),
+      1.0 / std::sqrt(std::pow(attraction_direction.x() / (attraction_direction.x() >= 0.0
+                                                               ? p.max_forward_mps
+                                                               : p.max_backward_mps),
                                2) +
                       std::pow(attraction_direction.y() / p.max_sideways_mps, 2));
   const Eigen::Vector2d attraction_velocity =
@@ -413,10 +412,9 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
     if (p.predicted_repulsion && d.velocity.norm() >= 0.02) {
       // Closest approach of the relative motion within the horizon.
       const Eigen::Vector2d w = d.velocity - attraction_velocity;
-      const double t = w.squaredNorm() > 1e-12
-                           ? std::clamp(-d.centre.dot(w) / w.squaredNorm(), 0.0,
-                                        std::max(p.vo_horizon_s, 0.0))
-                           : 0.0;
+      const double t = w.squaredNorm() > 1e-12 ? std::clamp(-d.centre.dot(w) / w.squaredNorm(), 0.0,
+                                                            std::max(p.vo_horizon_s, 0.0))
+                                               : 0.0;
       from = d.centre + w * t;
       if (from.norm() < 1e-6) from = d.centre;
       clearance = from.norm() - d.base_radius;
@@ -434,9 +432,8 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
   // does not swing with every change of the field; translation follows the field at once
   // and gets what the ellipsoid leaves.
   const double walk_angle = std::atan2(result.direction.y(), result.direction.x());
-  const double facing_offset =
-      std::clamp(normalizeAngle(walk_angle - target_angle), -p.max_facing_offset_rad,
-                 p.max_facing_offset_rad);
+  const double facing_offset = std::clamp(normalizeAngle(walk_angle - target_angle),
+                                          -p.max_facing_offset_rad, p.max_facing_offset_rad);
   const double wanted = normalizeAngle(heading_rad + target_angle + facing_offset);
   if (!facing_rad_ || dt <= 0.0 || dt > 0.5) {
     facing_rad_ = wanted;

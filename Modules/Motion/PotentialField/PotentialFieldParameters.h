@@ -55,14 +55,20 @@ struct PotentialFieldParameters {
   /// The body faces the walk direction, but at most this far from the target direction; the
   /// rest of a detour is walked sideways (the NAO walks omnidirectionally), so that it does
   /// not turn away from the target (and its sonars and path) for every detour.
-  double max_facing_offset_rad = 3.15;
+  double max_facing_offset_rad = 0.6;
   // Velocity-obstacle filter: the walk velocity is chosen among sampled ones by its distance
   // to the field's velocity plus a penalty for a predicted contact (constant velocities).
-  bool velocity_filter = true;       ///< false: the field's velocity as it is
-  double vo_horizon_s = 3.0;         ///< contacts predicted later than this cost nothing
-  double vo_weight_s = 1.0;          ///< penalty = weight * (1/time to contact - 1/horizon)
-  double vo_margin_m = 0.06;         ///< contact: footprints nearer than this (+ uncertainty)
-  int vo_directions = 24;            ///< sampled walk directions (each at 3 speeds)
+  bool velocity_filter = true;  ///< false: the field's velocity as it is
+  double vo_horizon_s = 3.0;    ///< contacts predicted later than this cost nothing
+  double vo_weight_s = 1.0;     ///< penalty = weight * (1/time to contact - 1/horizon)
+  double vo_margin_m = 0.06;    ///< contact: footprints nearer than this (+ uncertainty)
+  int vo_directions = 24;       ///< sampled walk directions (each at 3 speeds)
+  /// The carpet's edges (field frame, half sizes; 0: none) are obstacles too: the point of each
+  /// edge nearest the robot, if nearer than boundary_influence_m, is a still obstacle just
+  /// beyond it, so that the robot is not herded into the barrier.
+  double boundary_half_x_m = 5.2;  ///< SPL carpet: 10.4 x 7.4 m
+  double boundary_half_y_m = 3.7;
+  double boundary_influence_m = 1.0;
   double vo_urgent_s = 1.5;  ///< contact predicted sooner: no turning (all the ellipse to walk)
 
   template <class V>
@@ -108,6 +114,9 @@ struct PotentialFieldParameters {
     v("vo_margin_m", vo_margin_m);
     v("vo_directions", vo_directions);
     v("vo_urgent_s", vo_urgent_s);
+    v("boundary_half_x_m", boundary_half_x_m);
+    v("boundary_half_y_m", boundary_half_y_m);
+    v("boundary_influence_m", boundary_influence_m);
   }
 };
 

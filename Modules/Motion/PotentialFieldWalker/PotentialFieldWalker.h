@@ -30,6 +30,9 @@ class PotentialFieldWalker : public Module<PotentialFieldParameters> {
   [[nodiscard]] long invalidInputCycles() const { return invalid_input_cycles_; }
 
  private:
+  /// Appends the carpet edges near the robot as still obstacles (ids -1 to -4).
+  void addBoundary();
+
   PotentialFieldNavigator navigator_;
   NavigationStep last_step_;
   std::vector<FieldObstacle> field_obstacles_;
