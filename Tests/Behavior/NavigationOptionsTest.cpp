@@ -19,12 +19,13 @@ struct Harness {
   ActivationGraph graph;
   BehaviorStatus status;
 
-  explicit Harness(std::vector<Waypoint> waypoints) {
+  explicit Harness(std::vector<Waypoint> waypoints, double glance_interval_s = 0.0) {
     behavior.frame.bind(frame);
     behavior.pose.bind(pose);
     behavior.obstacles.bind(tracked);
     BehaviorControlParameters p;
     p.navigate.waypoints = std::move(waypoints);
+    p.head_scan.glance_interval_s = glance_interval_s;
     behavior.setParameters(p);
     pose.valid = true;
   }
@@ -122,6 +123,61 @@ TEST(HeadScan, LooksAtTheSideOfANearObstacleWithHysteresis) {
   h.tracked.obstacles[0].position_m = {1.6, 0.0};
   h.run();
   EXPECT_EQ(h.stateOf("HeadScan"), "sweep");
+}
+
+TEST(HeadScan, GlancesToEitherSideInTurn) {
+  Harness h({{3.0, 0.0}}, 1.0);
+  const auto& p = h.behavior.parameters().head_scan;
+  std::vector<double> glances;  // the yaw of each glance, in order
+  bool in_glance = false;
+  for (int i = 0; i < 240; ++i) {  // 8 s
+    h.run();
+    const bool glancing = h.stateOf("HeadScan") == "glance";
+    if (glancing && !in_glance) glances.push_back(h.head.yaw_rad);
+    if (glancing) {
+      EXPECT_LE(std::abs(h.head.yaw_rad), p.look_max_yaw_rad + 1e-12);
+    }
+    in_glance = glancing;
+  }
+  // At 1 s, then 1 s after each glance ends (a glance lasts glance_yaw / speed + hold = 1.2 s).
+  ASSERT_GE(glances.size(), 3u);
+  for (std::size_t i = 0; i < glances.size(); ++i) {
+    EXPECT_NEAR(std::abs(glances[i]), p.glance_yaw_rad, 1e-12);
+    if (i > 0) {
+      EXPECT_LT(glances[i] * glances[i - 1], 0.0) << "sides alternate";
+    }
+  }
+  // No glances without an interval.
+  Harness never({{3.0, 0.0}});
+  for (int i = 0; i < 150; ++i) {
+    never.run();
+    EXPECT_NE(never.stateOf("HeadScan"), "glance");
+  }
+}
+
+TEST(HeadScan, LooksAtTheNearTrackUnseenLongest) {
+  Harness h({{3.0, 0.0}});
+  TrackedObstacle seen;
+  seen.id = 1;
+  seen.position_m = {0.6, -0.2};  // nearest, seen every cycle
+  TrackedObstacle stale;
+  stale.id = 2;
+  stale.position_m = {0.2, 1.0};  // beside, left, not seen since t = 0
+  h.tracked.obstacles = {seen, stale};
+  for (int i = 0; i < 30; ++i) {  // 1 s
+    h.tracked.obstacles[0].last_seen_s = h.frame.time_s;
+    h.run();
+  }
+  EXPECT_EQ(h.stateOf("HeadScan"), "look_at_obstacle");
+  const double bearing = std::atan2(1.0, 0.2);
+  EXPECT_NEAR(h.head.yaw_rad, bearing - h.behavior.parameters().head_scan.side_offset_rad, 1e-9);
+  // Once it is seen again, back to the nearest one (after min_target_s).
+  for (int i = 0; i < 15; ++i) {
+    h.tracked.obstacles[0].last_seen_s = h.frame.time_s;
+    h.tracked.obstacles[1].last_seen_s = h.frame.time_s;
+    h.run();
+  }
+  EXPECT_LT(h.head.yaw_rad, 0.0);
 }
 
 TEST(BehaviorControl, RecordsTheOptionGraphEachCycle) {

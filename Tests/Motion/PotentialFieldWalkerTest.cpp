@@ -57,6 +57,7 @@ struct LoopResult {
   bool reached = false;
   double min_centre_distance_m = 1e9;
   std::vector<Eigen::Vector2d> path;
+  std::vector<double> headings;  ///< robot heading after each step
 };
 
 /// Integrates the walk command on an exact kinematic robot (no slip) for `seconds`.
@@ -82,6 +83,7 @@ LoopResult simulate(Harness& h, std::vector<WorldObstacle> world, double seconds
     p.rotation_rad = normalizeAngle(p.rotation_rad + w.omega_radps * dt);
     for (auto& o : world) o.position += o.velocity * dt;
     run.path.push_back(p.translation_m);
+    run.headings.push_back(p.rotation_rad);
     if ((p.translation_m - h.motion.target_field.translation_m).norm() < tolerance_m) {
       run.reached = true;
       break;
@@ -361,6 +363,89 @@ TEST(PotentialFieldWalker, EscapesLocalMinimumOfWall) {
   const LoopResult run = simulate(h, wall, 120.0, 0.1);
   EXPECT_TRUE(run.reached);
   EXPECT_GT(run.min_centre_distance_m, 0.3);
+}
+
+TEST(PotentialFieldWalker, TimeToContactOfConstantVelocities) {
+  PredictedObstacle o{{2.0, 0.0}, {0.0, 0.0}, 0.5};
+  EXPECT_NEAR(timeToContact(o, {0.5, 0.0}), 3.0, 1e-12);   // (2 - 0.5) / 0.5
+  EXPECT_TRUE(std::isinf(timeToContact(o, {-0.1, 0.0})));  // moving apart
+  EXPECT_TRUE(std::isinf(timeToContact(o, {0.0, 0.0})));   // both still
+  o.velocity_mps = {-0.5, 0.0};                            // it comes at us
+  EXPECT_NEAR(timeToContact(o, {0.0, 0.0}), 3.0, 1e-12);
+  EXPECT_NEAR(timeToContact(o, {0.5, 0.0}), 1.5, 1e-12);
+  o.position_m = {2.0, 0.6};  // passes beside us, outside the contact distance
+  EXPECT_TRUE(std::isinf(timeToContact(o, {0.0, 0.0})));
+  o.position_m = {0.3, 0.0};  // within the contact distance and closing: contact now
+  EXPECT_EQ(timeToContact(o, {0.0, 0.0}), 0.0);
+  EXPECT_TRUE(std::isinf(timeToContact(o, {-0.6, 0.0})));  // leaving faster than it comes
+}
+
+TEST(PotentialFieldWalker, StandingRobotStepsOutOfAnApproachingWalkersPath) {
+  // A walker comes at the standing robot from its left at 0.2 m/s; backing straight away
+  // from it (right, at most 0.15 m/s sideways) cannot escape, leaving its path can.
+  auto run = [](bool filter) {
+    Harness h;
+    h.motion.mode = MotionRequest::Mode::stand;
+    h.target(20.0, 20.0);  // never reached: simulate() runs the whole time
+    PotentialFieldParameters p = h.walker.parameters();
+    p.velocity_filter = filter;
+    h.walker.setParameters(p);
+    return simulate(h, {{1, {0.0, 1.2}, {0.0, -0.2}}}, 12.0, 0.01);
+  };
+  const LoopResult filtered = run(true);
+  EXPECT_GT(filtered.min_centre_distance_m, 0.30);  // footprints never touch
+  // It left the walker's line (x = 0) forwards or backwards, not only sideways.
+  EXPECT_GT(std::abs(filtered.path.back().x()), 0.3);
+  EXPECT_LT(run(false).min_centre_distance_m, 0.30);  // the plain back-off is caught
+}
+
+TEST(PotentialFieldWalker, CrossingWalkersAreAvoidedInClosedLoop) {
+  // Walkers cross the robot's way from the left at 0.2 m/s, timed to meet it at different
+  // places; it passes each without contact and reaches its target.
+  for (double x : {0.6, 1.0, 1.4, 1.8, 2.2}) {
+    Harness h;
+    h.target(4.0, 0.0);
+    const LoopResult run = simulate(h, {{1, {x, 1.5}, {0.0, -0.2}}}, 60.0, 0.05);
+    EXPECT_TRUE(run.reached) << "walker at x=" << x;
+    EXPECT_GT(run.min_centre_distance_m, 0.30) << "walker at x=" << x;
+  }
+}
+
+TEST(PotentialFieldWalker, BodyFacesNearTheTargetWhileDetouring) {
+  Harness h;
+  h.target(4.0, 0.0);
+  const auto& p = h.walker.parameters();
+  const LoopResult run = simulate(h, {{1, {1.5, 0.05}}}, 40.0, 0.05);
+  ASSERT_TRUE(run.reached);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < run.path.size(); ++i) {
+    const Eigen::Vector2d to_target = Eigen::Vector2d(4.0, 0.0) - run.path[i];
+    if (to_target.norm() < 0.3) break;
+    const double error =
+        std::abs(normalizeAngle(run.headings[i] - std::atan2(to_target.y(), to_target.x())));
+    largest = std::max(largest, error);
+  }
+  EXPECT_GT(largest, 0.1);                             // it does turn towards the detour
+  EXPECT_LE(largest, p.max_facing_offset_rad + 0.05);  // but not further than allowed
+}
+
+TEST(PotentialFieldWalker, CarpetEdgeIsAnObstacle) {
+  // A target just beyond the carpet's edge (y = 3.7): the robot stays inside it.
+  auto run = [](double half_y) {
+    Harness h;
+    PotentialFieldParameters p = h.walker.parameters();
+    p.boundary_half_y_m = half_y;
+    h.walker.setParameters(p);
+    h.pose.pose = {{0.0, 3.2}, 0.0};
+    h.target(2.0, 3.75);
+    const LoopResult r = simulate(h, {}, 20.0, 0.02);
+    double highest = -1e9;
+    for (const auto& q : r.path) highest = std::max(highest, q.y());
+    return highest;
+  };
+  const double edge = 3.7;
+  EXPECT_LT(run(edge), edge - Harness().walker.parameters().robot_radius_m);
+  EXPECT_GT(run(0.0), edge - 0.05);  // without the edge it walks (nearly) onto it
 }
 
 TEST(PotentialFieldWalker, DeterministicForSameInputs) {
