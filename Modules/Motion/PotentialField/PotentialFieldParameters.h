@@ -28,8 +28,8 @@ struct PotentialFieldParameters {
   double max_repulsion = 4.0;          ///< cap (attraction has magnitude 1)
   /// A moving obstacle repels from where it will be nearest to the robot (both at constant
   /// velocity, the robot at its attraction's velocity, within vo_horizon_s), not from where it
-  /// is: a walker passing by does not push the robot along, one about to cross its way
-  /// pushes it off the walker's path.
+  /// is: the push is across the relative motion (off the walker's path), not straight away
+  /// from the walker, which a walker coming at the robot would follow.
   bool predicted_repulsion = true;
   // Detour around obstacles in the way, with a committed side (hysteresis).
   double detour_lookahead_m = 2.0;   ///< clusters with a larger clearance are ignored

@@ -1,0 +1,39 @@
+# crossing-lanes: ObstacleModel with the error models learned on PerceptOracle's VC and VM (the
+# percepts this scenario uses): `cuefusion learn error-models --scenario fusion-oracle --seed 1
+# --out Config/Learned/error_models_oracle.yaml`. Otherwise as Config/Default/ObstacleModel.yaml.
+error_models_file: error_models_oracle.yaml
+stale_time_s: 1.0  # unseen this long while a sensor should see it: removed
+unobserved_stale_time_s: 1.5  # outside every sensor's view: predicted this long (4 s: fewer goals, docs/results-navigation.md)
+tentative_stale_time_s: 0.3  # tracks with fewer than confirmed_updates: removed after this unseen
+confirmed_updates: 5
+reacquire_after_s: 0.5  # seen again after this long: the velocity restarts at 0
+camera_half_fov_rad: 0.42  # horizontal, around the head yaw
+camera_range_m: 4.0
+sonar_range_m: 1.2
+max_tracks: 16
+min_updates: 2
+acceleration_std_mps2: 0.2  # walking NAOs: <= 0.2 m/s changes over >= 1 s; 0.5 made still obstacles ~0.35 m/s "fast"
+odometry_noise_fraction: 0.05
+initial_velocity_std_mps: 0.15  # walkers here move at <= 0.2 m/s
+max_speed_mps: 0.5  # walking NAOs are slower
+grouping_gate: 2.0
+association_gate: 9.21
+association_max_jump_m: 0.3  # also: at most this + the gate x measurement std + plausible speed x time unseen away
+abs_error_to_std: 1.2533
+robot_velocity_inflation_s: 0.1
+obstacle_velocity_inflation_s: 0.1
+sonar_cone_half_width_rad: 0.5236
+sonar_both_half_width_rad: 0.9599
+max_distance_m: 8.0
+min_distance_m: 0.2  # nearer after the bias is removed: inside the robot, dropped and counted
+temporal_cues: true
+temporal_history_s: 3.0
+temporal_min_baseline_m: 0.1
+temporal_min_parallax_rad: 0.01
+temporal_min_parallax_sigmas: 3.0  # parallax must stand out of bearing + odometry rotation noise
+temporal_gate: 6.63  # chi^2 (1 dof, 99 %) of Eq. 4's distance against the track
+plausible_speed_mps: 0.5  # faster bootstrapped velocities are rejected
+fix_decorrelation_s: 0.5  # Eq. 4 fixes closer than this count as one
+velocity_bootstrap_min_dt_s: 0.5
+assumed_velocity_std_mps: 0.02
+fusion_weight_exponent: 2.0
