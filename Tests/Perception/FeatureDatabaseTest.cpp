@@ -94,7 +94,7 @@ TEST(FeatureDatabaseTest, SaveAndLoadRoundTrip) {
   db.extractor_yaml = "k: 1.3";
   db.match_threshold = 7;
   db.calibration = {2.5, 1.5, 0.1, 1.2, 9};
-  db.rule = {0.8, 250.0, 0.25};
+  db.rule = {0.8, 250.0, 0.25, 1.4};
   std::vector<FeatureVote> votes(20);
   votes[3] = {0.5f, 4.0f, 9.0f, 3.0f};
   db.add(cluster(rng, 20, 200.f, 60.f), FeatureLabel::obstacle, &votes);
@@ -114,6 +114,7 @@ TEST(FeatureDatabaseTest, SaveAndLoadRoundTrip) {
   EXPECT_EQ(loaded.rule.ratio, 0.8);
   EXPECT_EQ(loaded.rule.max_distance, 250.0);
   EXPECT_EQ(loaded.rule.vote_tolerance, 0.25);
+  EXPECT_EQ(loaded.rule.max_distance_disagreement, 1.4);
   ASSERT_EQ(loaded.votes().size(), 50u);
   EXPECT_TRUE(loaded.votes()[3].valid());
   EXPECT_EQ(loaded.votes()[3].dy, 4.0f);
@@ -127,10 +128,10 @@ TEST(FeatureDatabaseTest, MatchRuleNeedsAMarginOverTheBackgroundAndALimit) {
   const MatchRule paper;  // plain nearest neighbour
   EXPECT_EQ(labelOf({100.f, 101.f, 0}, paper), FeatureLabel::obstacle);
   EXPECT_EQ(labelOf({101.f, 100.f, 0}, paper), FeatureLabel::background);
-  const MatchRule margin{0.8, 0.0, 0.0};
+  const MatchRule margin{0.8, 0.0, 0.0, 0.0};
   EXPECT_EQ(labelOf({100.f, 101.f, 0}, margin), FeatureLabel::background);  // ambiguous
   EXPECT_EQ(labelOf({79.f, 100.f, 0}, margin), FeatureLabel::obstacle);
-  const MatchRule limit{1.0, 90.0, 0.0};
+  const MatchRule limit{1.0, 90.0, 0.0, 0.0};
   EXPECT_EQ(labelOf({89.f, 200.f, 0}, limit), FeatureLabel::obstacle);
   EXPECT_EQ(labelOf({91.f, 200.f, 0}, limit), FeatureLabel::background);  // too far from all
   // classify() applies the database's rule: a query halfway between the classes is

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "Framework/Math/CameraGeometry.h"
+#include "Modules/Perception/Features/ObstacleGeometry.h"
 #include "Modules/Perception/MSERSIFTDetector/MSERSIFTDetector.h"
 #include "Modules/Perception/VisionLearning/VisionBootstrap.h"
 #include "Sim2D/Camera/CameraRenderer.h"
@@ -83,6 +84,53 @@ TEST(VmLocalisationTest, OneRobotAtAKnownPlaceGivesItsDistanceAndBearing) {
     located += 1;
   }
   EXPECT_GE(located, 2) << "the robot is found at two of three places at least";
+}
+
+/// A group whose members voted for `box` (one vote).
+features::FeatureGroup votedGroup(const cv::Rect2d& box) {
+  features::FeatureGroup g;
+  g.members = {0};
+  g.box = box;
+  g.voted_box = box;
+  g.votes = 1;
+  return g;
+}
+
+TEST(VmLocalisationTest, DecisionKeepsOnlyGroupsVotingForARobotStandingOnTheGround) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * std::numbers::pi / 180.0);
+  CameraMatrix camera;
+  camera.camera_to_robot = cameraToRobot(HeadKinematics{}, 0.0, 0.2);
+  camera.valid = true;
+  // A 0.58 m robot standing 2 m ahead: feet and head through the camera.
+  const auto feet = projectToImage(camera.camera_to_robot, info, {2.0, 0.0, 0.0});
+  const auto head = projectToImage(camera.camera_to_robot, info, {2.0, 0.0, 0.58});
+  ASSERT_TRUE(feet && head);
+  const double h = feet->y() - head->y();
+  const cv::Rect2d standing(feet->x() - 0.15 * h, head->y(), 0.3 * h, h);
+  // The same box size floating 1.5 heights higher (a robot's parts voted from a wall), and a
+  // box of a quarter of the height with its feet where the robot's are (a 15 cm robot).
+  const cv::Rect2d floating(standing.x, standing.y - 1.5 * h, standing.width, h);
+  const cv::Rect2d tiny(standing.x, feet->y() - 0.25 * h, standing.width, 0.25 * h);
+
+  features::MatchRule rule;  // the paper's decision: no geometric check
+  EXPECT_TRUE(features::plausibleGroup(votedGroup(floating), rule, camera, info));
+  rule.max_distance_disagreement = 1.3;
+  EXPECT_TRUE(features::plausibleGroup(votedGroup(standing), rule, camera, info));
+  EXPECT_FALSE(features::plausibleGroup(votedGroup(floating), rule, camera, info));
+  EXPECT_FALSE(features::plausibleGroup(votedGroup(tiny), rule, camera, info));
+  features::FeatureGroup no_votes = votedGroup(standing);
+  no_votes.votes = 0;
+  EXPECT_FALSE(features::plausibleGroup(no_votes, rule, camera, info))
+      << "a group without votes has no box to check";
+  CameraMatrix unknown;
+  EXPECT_FALSE(features::plausibleGroup(votedGroup(standing), rule, unknown, info));
+
+  // The module uses the learned limit when it is tighter than its own.
+  features::LocationParameters location;
+  location.max_distance_disagreement = 1.8;
+  EXPECT_EQ(features::decisionLocation(rule, location).max_distance_disagreement, 1.3);
+  EXPECT_EQ(features::decisionLocation(features::MatchRule{}, location).max_distance_disagreement,
+            1.8);
 }
 
 }  // namespace

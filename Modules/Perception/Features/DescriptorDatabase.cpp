@@ -13,8 +13,9 @@ namespace cuefusion::features {
 
 namespace {
 constexpr char kMagic[] = "CFDESCDB";
-constexpr std::uint32_t kVersion = 3;  // 2: match rule and votes; 3: rule.vote_tolerance
-constexpr int kBlockRows = 256;        // query rows per batchDistance call (bounds memory)
+// 2: match rule and votes; 3: rule.vote_tolerance; 4: rule.max_distance_disagreement
+constexpr std::uint32_t kVersion = 4;
+constexpr int kBlockRows = 256;  // query rows per batchDistance call (bounds memory)
 }  // namespace
 
 FeatureLabel labelOf(const NearestPair& nearest, const MatchRule& rule) {
@@ -182,6 +183,7 @@ void DescriptorDatabase::save(const std::filesystem::path& file) const {
   out.put(rule.ratio);
   out.put(rule.max_distance);
   out.put(rule.vote_tolerance);
+  out.put(rule.max_distance_disagreement);
   out.putString(kind);
   out.putString(extractor_yaml);
   for (int i = 0; i < size(); ++i) {
@@ -201,8 +203,8 @@ void DescriptorDatabase::save(const std::filesystem::path& file) const {
 DescriptorDatabase DescriptorDatabase::load(const std::filesystem::path& file) {
   ByteReader in(file.string(), std::string(kMagic, sizeof(kMagic) - 1));
   const auto version = in.get<std::uint32_t>("version");
-  if (version != kVersion && version != 2)
-    throw in.error("version " + std::to_string(version) + ", expected 2 or " +
+  if (version < 2 || version > kVersion)
+    throw in.error("version " + std::to_string(version) + ", expected 2 to " +
                    std::to_string(kVersion));
   const auto dims = in.get<std::uint32_t>("descriptor length");
   if (dims != static_cast<std::uint32_t>(kSiftDescriptorLength))
@@ -218,10 +220,14 @@ DescriptorDatabase DescriptorDatabase::load(const std::filesystem::path& file) {
   db.rule.ratio = in.get<double>("match rule");
   db.rule.max_distance = in.get<double>("match rule");
   if (version >= 3) db.rule.vote_tolerance = in.get<double>("match rule");
+  if (version >= 4) db.rule.max_distance_disagreement = in.get<double>("match rule");
   if (!(db.rule.ratio > 0.0) || !std::isfinite(db.rule.max_distance) ||
-      !(db.rule.vote_tolerance >= 0.0))
+      !(db.rule.vote_tolerance >= 0.0) ||
+      !(db.rule.max_distance_disagreement == 0.0 || db.rule.max_distance_disagreement >= 1.0))
     throw in.error("match rule ratio " + std::to_string(db.rule.ratio) + ", max distance " +
-                   std::to_string(db.rule.max_distance));
+                   std::to_string(db.rule.max_distance) + ", vote tolerance " +
+                   std::to_string(db.rule.vote_tolerance) + ", max distance disagreement " +
+                   std::to_string(db.rule.max_distance_disagreement));
   db.kind = in.getString("kind");
   db.extractor_yaml = in.getString("extractor parameters");
   if (db.match_threshold < 1)

@@ -42,6 +42,12 @@ struct MatchRule {
   /// voted height, or height off by more than 1 + this factor — or that has no vote is
   /// relabelled background, and the rest is regrouped (FeatureObstacleDetector).
   double vote_tolerance = 0.0;
+  /// Geometric plausibility in the decision (0: off): a group counts only when the box its
+  /// members vote for is where a robot standing on the ground can be seen through the camera
+  /// matrix — the ground distance of its bottom and the distance from the known robot height
+  /// against its height agree within this factor (and lie within 8 m); groups without votes
+  /// never count. Needs the camera matrix (locateObstacle, LocationParameters).
+  double max_distance_disagreement = 0.0;
 };
 
 /// One query's nearest obstacle and background descriptors.

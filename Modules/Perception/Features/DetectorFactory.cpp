@@ -18,8 +18,9 @@ void runDetector(FeatureObstacleDetector* detector, const CameraImage& image,
   out.image_processed = true;
   out.features = detection.features.size();
   out.obstacle_matches = detection.obstacleMatches();
+  // The learned decision's geometric check (if any) holds in the module too.
   addObstacles(detection.groups, detection.threshold, detector->database().calibration, camera,
-               info, location, out, counters);
+               info, decisionLocation(detector->database().rule, location), out, counters);
 }
 
 }  // namespace cuefusion::features

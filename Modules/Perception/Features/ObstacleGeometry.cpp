@@ -57,4 +57,22 @@ std::optional<ImageObstacle> locateObstacle(const FeatureGroup& group,
   return obstacle;
 }
 
+LocationParameters decisionLocation(const MatchRule& rule, LocationParameters location) {
+  if (rule.max_distance_disagreement > 0.0) {
+    location.max_distance_disagreement =
+        std::min(location.max_distance_disagreement, rule.max_distance_disagreement);
+    location.require_votes = true;
+  }
+  return location;
+}
+
+bool plausibleGroup(const FeatureGroup& group, const MatchRule& rule, const CameraMatrix& camera,
+                    const CameraInfo& info) {
+  if (!(rule.max_distance_disagreement > 0.0)) return true;
+  LocationParameters location;
+  location.max_distance_disagreement = rule.max_distance_disagreement;
+  location.require_votes = true;
+  return locateObstacle(group, BoxCalibration{}, camera, info, location).has_value();
+}
+
 }  // namespace cuefusion::features

@@ -2,6 +2,7 @@
 #include <optional>
 
 #include "Modules/Perception/Features/BoxCalibration.h"
+#include "Modules/Perception/Features/DescriptorDatabase.h"
 #include "Modules/Perception/Features/FeatureGrouping.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Perception/CameraMatrix.h"
@@ -44,5 +45,15 @@ std::optional<ImageObstacle> locateObstacle(const FeatureGroup& group,
                                             const CameraMatrix& camera, const CameraInfo& info,
                                             const LocationParameters& parameters,
                                             LocationFailure* failure = nullptr);
+
+/// The location parameters of a database's decision: `location` with its
+/// max_distance_disagreement tightened to the rule's (when the rule has one) and votes required.
+LocationParameters decisionLocation(const MatchRule& rule, LocationParameters location = {});
+
+/// The decision's geometric check (MatchRule::max_distance_disagreement): with the rule's
+/// limit, the group's voted box can be located (locateObstacle succeeds). True when the rule
+/// has no limit.
+bool plausibleGroup(const FeatureGroup& group, const MatchRule& rule, const CameraMatrix& camera,
+                    const CameraInfo& info);
 
 }  // namespace cuefusion::features

@@ -37,7 +37,8 @@ std::string describe(const TunedCandidate& c) {
   if (c.sigma_option == "k_sqrt") s << " K=" << c.k;
   if (c.method != "fern")
     s << " ratio=" << c.rule.ratio << " max_distance=" << c.rule.max_distance
-      << " vote_tolerance=" << c.rule.vote_tolerance;
+      << " vote_tolerance=" << c.rule.vote_tolerance
+      << " max_distance_disagreement=" << c.rule.max_distance_disagreement;
   else
     s << " decision_log_odds=" << c.decision_log_odds;
   s << " threshold=" << c.threshold << ": TP " << percent(c.validation.tpRate()) << ", TN "
@@ -56,6 +57,8 @@ void writeCandidate(YAML::Emitter& out, const TunedCandidate& c) {
     out << YAML::Key << "match_ratio" << YAML::Value << c.rule.ratio;
     out << YAML::Key << "max_match_distance" << YAML::Value << c.rule.max_distance;
     out << YAML::Key << "vote_tolerance" << YAML::Value << c.rule.vote_tolerance;
+    out << YAML::Key << "max_distance_disagreement" << YAML::Value
+        << c.rule.max_distance_disagreement;
   }
   out << YAML::Key << "threshold" << YAML::Value << c.threshold;
   out << YAML::Key << "validation_tp_rate" << YAML::Value << c.validation.tpRate();

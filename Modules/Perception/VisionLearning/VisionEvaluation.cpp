@@ -6,6 +6,8 @@
 #include <numeric>
 #include <random>
 
+#include "Framework/Math/CameraGeometry.h"
+
 namespace cuefusion::vision {
 
 Stat statOf(const std::vector<double>& values) {
@@ -23,6 +25,15 @@ bool groupOnBox(const cv::Rect2d& group, const cv::Rect& box) {
   const double inside = (group & b).area();
   if (group.area() <= 0) return b.contains({group.x, group.y});
   return inside >= 0.25 * group.area();
+}
+
+ImageCamera cameraOf(const VisionSample& sample) {
+  ImageCamera camera;
+  camera.matrix.camera_to_robot =
+      cameraToRobot(sample.view.kinematics, sample.view.head_yaw_rad, sample.view.head_pitch_rad);
+  camera.matrix.valid = true;
+  camera.info = sample.view.info;
+  return camera;
 }
 
 ImageEvidence evidenceOf(const std::vector<ObstacleGroup>& groups, const VisionSample& sample) {
@@ -43,8 +54,9 @@ std::vector<ImageEvidence> collectEvidence(Recognizer& recognizer,
   evidence.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     // Experiment tooling, not a module: the wall clock is what Table 3 measures.
+    const ImageCamera camera = cameraOf(samples[i]);
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<ObstacleGroup> groups = recognizer.groups(samples[i].bgr);
+    const std::vector<ObstacleGroup> groups = recognizer.groups(samples[i].bgr, &camera);
     const auto stop = std::chrono::steady_clock::now();
     ImageEvidence e = evidenceOf(groups, samples[i]);
     e.test_ms = std::chrono::duration<double, std::milli>(stop - start).count();

@@ -44,10 +44,14 @@ Stat statOf(const std::vector<double>& values);
 /// A group lies on a box when at least a quarter of the group box is inside it.
 bool groupOnBox(const cv::Rect2d& group, const cv::Rect& box);
 
+/// The camera of a rendered image (its view's head kinematics and joint angles).
+ImageCamera cameraOf(const VisionSample& sample);
+
 /// Evidence of one image from its groups.
 ImageEvidence evidenceOf(const std::vector<ObstacleGroup>& groups, const VisionSample& sample);
 
-/// Runs the recogniser on every sample (timed); progress(done, total) after each image.
+/// Runs the recogniser on every sample with its camera (timed); progress(done, total) after
+/// each image.
 std::vector<ImageEvidence> collectEvidence(Recognizer& recognizer,
                                            const std::vector<VisionSample>& samples,
                                            const std::function<void(int, int)>& progress = {});

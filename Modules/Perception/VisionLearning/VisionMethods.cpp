@@ -4,6 +4,7 @@
 
 #include "Framework/Error.h"
 #include "Framework/Parameters.h"
+#include "Modules/Perception/Features/ObstacleGeometry.h"
 
 namespace cuefusion::vision {
 
@@ -69,11 +70,13 @@ features::FeatureDetection SiftRecognizer::detect(const cv::Mat& image) {
   return detector_->detect(features::toGrey(image));
 }
 
-std::vector<ObstacleGroup> SiftRecognizer::groups(const cv::Mat& image) {
+std::vector<ObstacleGroup> SiftRecognizer::groups(const cv::Mat& image, const ImageCamera* camera) {
   std::vector<ObstacleGroup> out;
   if (!detector_) return out;
   const features::FeatureDetection d = detect(image);
-  for (const features::FeatureGroup& g : d.groups) out.push_back({g.box, g.matches()});
+  for (const features::FeatureGroup& g : d.groups)
+    if (!camera || features::plausibleGroup(g, database_.rule, camera->matrix, camera->info))
+      out.push_back({g.box, g.matches()});
   return out;
 }
 
@@ -95,7 +98,8 @@ void FernRecognizer::setDecision(double log_odds, int threshold) {
   threshold_ = threshold;
 }
 
-std::vector<ObstacleGroup> FernRecognizer::groups(const cv::Mat& image) {
+std::vector<ObstacleGroup> FernRecognizer::groups(const cv::Mat& image,
+                                                  const ImageCamera* /*camera*/) {
   std::vector<ObstacleGroup> out;
   const features::FernDetection d = detect(image);
   for (const features::FeatureGroup& g : d.groups) out.push_back({g.box, g.matches()});

@@ -13,8 +13,17 @@
 #include "Modules/Perception/Features/FeatureObstacleDetector.h"
 #include "Modules/Perception/Features/FernClassifier.h"
 #include "Modules/Perception/Features/MserSiftExtractor.h"
+#include "Representations/Infrastructure/CameraInfo.h"
+#include "Representations/Perception/CameraMatrix.h"
 
 namespace cuefusion::vision {
+
+/// Where the camera of an image was (the robot knows it from its joints; rendered sets from
+/// the view): lets a recogniser check that a detection stands on the ground.
+struct ImageCamera {
+  CameraMatrix matrix;
+  CameraInfo info;
+};
 
 /// One group of obstacle-labelled features in an image.
 struct ObstacleGroup {
@@ -33,8 +42,10 @@ class Recognizer {
   virtual ~Recognizer() = default;
   /// Replaces any previous training.
   virtual void train(const std::vector<features::LabelledImage>& images) = 0;
-  /// Obstacle groups of an image (BGR or grey), largest first.
-  virtual std::vector<ObstacleGroup> groups(const cv::Mat& image) = 0;
+  /// Obstacle groups of an image (BGR or grey), largest first. With the image's camera, groups
+  /// the learned decision finds geometrically implausible are left out (SIFT recognisers with
+  /// MatchRule::max_distance_disagreement); camera may be null (not known).
+  virtual std::vector<ObstacleGroup> groups(const cv::Mat& image, const ImageCamera* camera) = 0;
   /// The learned threshold (obstacle matches that make a group an obstacle).
   virtual void setThreshold(int threshold) = 0;
   /// Writes the learned model to a file (throws cuefusion::Error on failure).
@@ -51,7 +62,7 @@ class SiftRecognizer : public Recognizer {
   /// A previously saved database (kind and extractor parameters from the file).
   explicit SiftRecognizer(features::DescriptorDatabase database);
   void train(const std::vector<features::LabelledImage>& images) override;
-  std::vector<ObstacleGroup> groups(const cv::Mat& image) override;
+  std::vector<ObstacleGroup> groups(const cv::Mat& image, const ImageCamera* camera) override;
   /// The full classification of an image (features, labels, groups); empty untrained.
   features::FeatureDetection detect(const cv::Mat& image);
   void setThreshold(int threshold) override { database_.match_threshold = threshold; }
@@ -83,7 +94,8 @@ class FernRecognizer : public Recognizer {
   /// The log-odds above which a keypoint is obstacle (stored in the model) and the threshold.
   void setDecision(double log_odds, int threshold);
   void train(const std::vector<features::LabelledImage>& images) override;
-  std::vector<ObstacleGroup> groups(const cv::Mat& image) override;
+  /// FERN keypoints carry no votes: the camera is not used.
+  std::vector<ObstacleGroup> groups(const cv::Mat& image, const ImageCamera* camera) override;
   void setThreshold(int threshold) override { threshold_ = threshold; }
   /// Saves the model; its stored threshold is the one it was trained with (see vision.md).
   void save(const std::string& file) const override { ferns_.save(file); }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Modules/Perception/Features/ObstacleGeometry.h"
+
 namespace cuefusion::vision {
 namespace {
 
@@ -17,6 +19,17 @@ std::vector<ObstacleGroup> toObstacleGroups(const std::vector<features::FeatureG
   std::vector<ObstacleGroup> out;
   out.reserve(groups.size());
   for (const features::FeatureGroup& g : groups) out.push_back({g.box, g.matches()});
+  return out;
+}
+
+/// The groups the rule's geometric check keeps (as SiftRecognizer::groups with a camera).
+std::vector<ObstacleGroup> plausibleGroups(const std::vector<features::FeatureGroup>& groups,
+                                           const features::MatchRule& rule,
+                                           const ImageCamera& camera) {
+  std::vector<ObstacleGroup> out;
+  for (const features::FeatureGroup& g : groups)
+    if (features::plausibleGroup(g, rule, camera.matrix, camera.info))
+      out.push_back({g.box, g.matches()});
   return out;
 }
 
@@ -41,6 +54,9 @@ SiftTuning tuneSift(SiftRecognizer& recognizer, const std::vector<VisionSample>&
                     const std::function<void(int, int)>& progress) {
   std::vector<features::FeatureDetection> detections;
   detections.reserve(validation.size());
+  std::vector<ImageCamera> cameras;
+  cameras.reserve(validation.size());
+  for (const VisionSample& s : validation) cameras.push_back(cameraOf(s));
   std::vector<double> obstacle_distances;
   for (std::size_t i = 0; i < validation.size(); ++i) {
     detections.push_back(recognizer.detect(validation[i].bgr));
@@ -57,15 +73,23 @@ SiftTuning tuneSift(SiftRecognizer& recognizer, const std::vector<VisionSample>&
   for (double tolerance : grid.vote_tolerances)
     for (double ratio : grid.ratios)
       for (double limit : limits) {
-        const features::MatchRule rule{ratio, limit, tolerance};
-        for (std::size_t i = 0; i < validation.size(); ++i) {
+        const features::MatchRule rule{ratio, limit, tolerance, 0.0};
+        for (std::size_t i = 0; i < validation.size(); ++i)
           features::labelAndGroup(detections[i], recognizer.database(), rule,
                                   recognizer.grouping());
-          evidence[i] = evidenceOf(toObstacleGroups(detections[i].groups), validation[i]);
+        // The geometric check only filters the groups: one labelling serves all its values.
+        for (double disagreement : grid.distance_disagreements) {
+          features::MatchRule checked = rule;
+          checked.max_distance_disagreement = disagreement;
+          for (std::size_t i = 0; i < validation.size(); ++i)
+            evidence[i] = evidenceOf(
+                disagreement > 0.0 ? plausibleGroups(detections[i].groups, checked, cameras[i])
+                                   : toObstacleGroups(detections[i].groups),
+                validation[i]);
+          ++result.candidates;
+          consider(evidence, max_threshold, checked, best_accuracy, result.rule, result.threshold,
+                   result.validation);
         }
-        ++result.candidates;
-        consider(evidence, max_threshold, rule, best_accuracy, result.rule, result.threshold,
-                 result.validation);
       }
   recognizer.setRule(result.rule);
   recognizer.setThreshold(result.threshold);

@@ -22,11 +22,15 @@ struct SiftTuning {
 };
 
 /// The candidate rules: vote tolerance x ratio x (no limit, and the given quantiles of the
-/// validation features' nearest-obstacle distances); the paper's rule (1, none, off) first.
+/// validation features' nearest-obstacle distances) x distance disagreement; the paper's rule
+/// (1, none, off, off) first.
 struct SiftTuningGrid {
   std::vector<double> ratios{1.0, 0.95, 0.9, 0.85, 0.8, 0.75, 0.7, 0.65, 0.6};
   std::vector<double> distance_quantiles{0.2, 0.35, 0.5, 0.65, 0.8};
   std::vector<double> vote_tolerances{0.0, 0.25, 0.5};  ///< 0: no spatial-consistency check
+  /// MatchRule::max_distance_disagreement (0: no geometric plausibility in the decision; the
+  /// module reports only groups within its location limit, 1.8, anyway).
+  std::vector<double> distance_disagreements{0.0, 1.8, 1.5, 1.3, 1.2};
 };
 
 /// Tunes rule and threshold (in [1, max_threshold]) for the best balanced validation accuracy
