@@ -74,6 +74,17 @@ int runVisionLimits(const std::vector<std::string>& argv) {
       "disagreement %.2f, threshold %d\n",
       learned_rule.ratio, learned_rule.max_distance, learned_rule.vote_tolerance,
       learned_rule.max_distance_disagreement, threshold);
+  {
+    int obstacle_rows = 0, voted_rows = 0;
+    for (int r = 0; r < recognizer.database().size(); ++r) {
+      if (recognizer.database().labels()[static_cast<std::size_t>(r)] != FeatureLabel::obstacle)
+        continue;
+      ++obstacle_rows;
+      voted_rows += recognizer.database().votes()[static_cast<std::size_t>(r)].valid() ? 1 : 0;
+    }
+    std::printf("database: %d rows, %d obstacle rows, %d of them with a vote\n",
+                recognizer.database().size(), obstacle_rows, voted_rows);
+  }
   const MatchRule plain{1.0, 0.0, 0.0, 0.0};
   const MatchRule margin{learned_rule.ratio, learned_rule.max_distance, 0.0, 0.0};
   MatchRule voted = learned_rule;

@@ -1,6 +1,7 @@
 // cuefusion learn vision: bootstrap learning of the colour map and the feature databases.
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
@@ -16,6 +17,11 @@ nlohmann::json toJson(const vision::TunedCandidate& c) {
   if (!c.sigma_option.empty()) j["sigma_option"] = c.sigma_option;
   if (c.sigma_option == "k_sqrt") j["k"] = c.k;
   if (c.database_size) j["database_size"] = c.database_size;
+  if (c.mser_delta > 0) {
+    j["mser_delta"] = c.mser_delta;
+    j["mser_min_area"] = c.mser_min_area;
+  }
+  if (c.method != "fern") j["known_place_votes"] = c.known_places;
   return j;
 }
 
@@ -30,6 +36,12 @@ int runLearnVision(const std::vector<std::string>& argv) {
       .option("seed", "N", "seed of the rendered scenes", "1")
       .option("scenario", "NAME", "scene family (only 'training' exists)", "training")
       .option("out", "DIR", "write here instead of CONFIG/Learned")
+      .option("known-place-votes", "WHICH",
+              "databases without (no), with (yes) or both (validation chooses) votes from the "
+              "robots' known places",
+              "both")
+      .option("mser-regions", "D:A[,D:A...]",
+              "MSER-SIFT's MSER delta:smallest area (pixels) candidates", "5:60,4:30,3:30")
       .flag("no-fern", "skip the FERN baseline");
   if (!args.parse(argv)) return 0;
   if (args.get("scenario") != "training")
@@ -40,6 +52,29 @@ int runLearnVision(const std::vector<std::string>& argv) {
   vision::BootstrapOptions options;
   options.seed = static_cast<std::uint64_t>(seed);
   options.train_fern = !args.has("no-fern");
+  options.mser_delta_min_area.clear();
+  {
+    std::istringstream list(args.get("mser-regions"));
+    std::string item;
+    while (std::getline(list, item, ',')) {
+      int delta = 0, area = 0;
+      char colon = 0;
+      std::istringstream one(item);
+      if (!(one >> delta >> colon >> area) || colon != ':' || delta < 1 || area < 1 || !one.eof())
+        throw UsageError("learn vision: --mser-regions: '" + item +
+                         "' is not DELTA:AREA with both >= 1");
+      options.mser_delta_min_area.emplace_back(delta, area);
+    }
+    if (options.mser_delta_min_area.empty())
+      throw UsageError("learn vision: --mser-regions is empty");
+  }
+  const std::string known = args.get("known-place-votes");
+  if (known == "no")
+    options.known_place_votes = {false};
+  else if (known == "yes")
+    options.known_place_votes = {true};
+  else if (known != "both")
+    throw UsageError("learn vision: --known-place-votes must be no, yes or both");
   options.log = [](const std::string& line) { std::cerr << "learn vision: " << line << "\n"; };
   const std::filesystem::path out = args.has("out")
                                         ? std::filesystem::path(args.get("out"))
@@ -68,9 +103,11 @@ int runLearnVision(const std::vector<std::string>& argv) {
   std::cout << "  MSER-SIFT candidates (validation 50 + 50):\n";
   for (const auto& c : r.mser_candidates)
     std::cout << "    " << c.sigma_option << (c.sigma_option == "k_sqrt" ? " K=" : "")
-              << (c.sigma_option == "k_sqrt" ? std::to_string(c.k).substr(0, 4) : "")
-              << " threshold " << c.threshold << ": TP " << 100.0 * c.validation.tpRate()
-              << " %, TN " << 100.0 * c.validation.tnRate() << " %\n";
+              << (c.sigma_option == "k_sqrt" ? std::to_string(c.k).substr(0, 4) : "") << " delta "
+              << c.mser_delta << " min area " << c.mser_min_area
+              << (c.known_places ? " known-place votes" : "") << " threshold " << c.threshold
+              << ": TP " << 100.0 * c.validation.tpRate() << " %, TN "
+              << 100.0 * c.validation.tnRate() << " %\n";
   std::cout << "  chosen: " << r.mser_sift.sigma_option;
   if (r.mser_sift.sigma_option == "k_sqrt") std::cout << " K=" << r.mser_sift.k;
   std::cout << ", threshold " << r.mser_sift.threshold << "\n";

@@ -5,74 +5,489 @@ color_map:
   validation_pixel_accuracy: 0.84706562500000004
 mser_sift:
   sigma_option: max_axis
-  match_ratio: 0.94999999999999996
-  max_match_distance: 326
-  vote_tolerance: 0.25
+  mser_delta: 3
+  mser_min_area: 30
+  known_place_votes: true
+  match_ratio: 0.84999999999999998
+  max_match_distance: 0
+  vote_tolerance: 0
+  max_distance_disagreement: 1.8
   threshold: 1
-  validation_tp_rate: 0.81999999999999995
-  validation_tn_rate: 0.93999999999999995
-  database_size: 2486
+  validation_tp_rate: 0.93999999999999995
+  validation_tn_rate: 0.95999999999999996
+  database_size: 4405
 mser_sift_candidates:
   - sigma_option: k_sqrt
     k: 1
-    match_ratio: 0.80000000000000004
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: false
+    match_ratio: 1
     max_match_distance: 0
     vote_tolerance: 0
+    max_distance_disagreement: 1.2
     threshold: 1
-    validation_tp_rate: 0.68000000000000005
-    validation_tn_rate: 0.92000000000000004
+    validation_tp_rate: 0.80000000000000004
+    validation_tn_rate: 0.83999999999999997
     database_size: 2509
   - sigma_option: k_sqrt
     k: 1.1499999999999999
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: false
     match_ratio: 0.84999999999999998
     max_match_distance: 0
     vote_tolerance: 0
+    max_distance_disagreement: 0
     threshold: 1
     validation_tp_rate: 0.71999999999999997
     validation_tn_rate: 0.80000000000000004
     database_size: 2503
   - sigma_option: k_sqrt
     k: 1.3
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: false
     match_ratio: 0.80000000000000004
     max_match_distance: 0
     vote_tolerance: 0
+    max_distance_disagreement: 0
     threshold: 1
     validation_tp_rate: 0.66000000000000003
     validation_tn_rate: 0.92000000000000004
     database_size: 2434
   - sigma_option: k_sqrt
     k: 1.45
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: false
     match_ratio: 0.90000000000000002
     max_match_distance: 0
     vote_tolerance: 0
+    max_distance_disagreement: 0
     threshold: 1
     validation_tp_rate: 0.80000000000000004
     validation_tn_rate: 0.68000000000000005
     database_size: 2365
   - sigma_option: k_sqrt
     k: 1.6000000000000001
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: false
     match_ratio: 1
-    max_match_distance: 347
-    vote_tolerance: 0
-    threshold: 2
-    validation_tp_rate: 0.81999999999999995
-    validation_tn_rate: 0.57999999999999996
+    max_match_distance: 0
+    vote_tolerance: 0.5
+    max_distance_disagreement: 1.2
+    threshold: 1
+    validation_tp_rate: 0.56000000000000005
+    validation_tn_rate: 0.90000000000000002
     database_size: 2282
   - sigma_option: max_axis
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: false
     match_ratio: 0.94999999999999996
-    max_match_distance: 326
+    max_match_distance: 340
     vote_tolerance: 0.25
+    max_distance_disagreement: 1.5
+    threshold: 1
+    validation_tp_rate: 0.83999999999999997
+    validation_tn_rate: 0.97999999999999998
+    database_size: 2486
+  - sigma_option: k_sqrt
+    k: 1
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: true
+    match_ratio: 0.90000000000000002
+    max_match_distance: 331
+    vote_tolerance: 0
+    max_distance_disagreement: 1.2
+    threshold: 1
+    validation_tp_rate: 0.83999999999999997
+    validation_tn_rate: 0.92000000000000004
+    database_size: 2509
+  - sigma_option: k_sqrt
+    k: 1.1499999999999999
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: true
+    match_ratio: 0.90000000000000002
+    max_match_distance: 313
+    vote_tolerance: 0
+    max_distance_disagreement: 1.2
+    threshold: 1
+    validation_tp_rate: 0.68000000000000005
+    validation_tn_rate: 1
+    database_size: 2503
+  - sigma_option: k_sqrt
+    k: 1.3
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: true
+    match_ratio: 0.80000000000000004
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.8
+    threshold: 1
+    validation_tp_rate: 0.66000000000000003
+    validation_tn_rate: 0.97999999999999998
+    database_size: 2434
+  - sigma_option: k_sqrt
+    k: 1.45
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: true
+    match_ratio: 0.90000000000000002
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.8
+    threshold: 1
+    validation_tp_rate: 0.78000000000000003
+    validation_tn_rate: 0.80000000000000004
+    database_size: 2365
+  - sigma_option: k_sqrt
+    k: 1.6000000000000001
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: true
+    match_ratio: 0.94999999999999996
+    max_match_distance: 331
+    vote_tolerance: 0.25
+    max_distance_disagreement: 1.2
+    threshold: 1
+    validation_tp_rate: 0.66000000000000003
+    validation_tn_rate: 0.88
+    database_size: 2282
+  - sigma_option: max_axis
+    mser_delta: 5
+    mser_min_area: 60
+    known_place_votes: true
+    match_ratio: 0.90000000000000002
+    max_match_distance: 309
+    vote_tolerance: 0.5
+    max_distance_disagreement: 1.2
+    threshold: 1
+    validation_tp_rate: 0.85999999999999999
+    validation_tn_rate: 0.95999999999999996
+    database_size: 2486
+  - sigma_option: k_sqrt
+    k: 1
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.80000000000000004
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 0
+    threshold: 1
+    validation_tp_rate: 0.73999999999999999
+    validation_tn_rate: 0.90000000000000002
+    database_size: 3545
+  - sigma_option: k_sqrt
+    k: 1.1499999999999999
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.75
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 0
+    threshold: 1
+    validation_tp_rate: 0.64000000000000001
+    validation_tn_rate: 0.95999999999999996
+    database_size: 3550
+  - sigma_option: k_sqrt
+    k: 1.3
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.80000000000000004
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 0
+    threshold: 1
+    validation_tp_rate: 0.66000000000000003
+    validation_tn_rate: 0.97999999999999998
+    database_size: 3467
+  - sigma_option: k_sqrt
+    k: 1.45
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.90000000000000002
+    max_match_distance: 339
+    vote_tolerance: 0
+    max_distance_disagreement: 0
     threshold: 1
     validation_tp_rate: 0.81999999999999995
+    validation_tn_rate: 0.71999999999999997
+    database_size: 3340
+  - sigma_option: k_sqrt
+    k: 1.6000000000000001
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.80000000000000004
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 0
+    threshold: 1
+    validation_tp_rate: 0.56000000000000005
+    validation_tn_rate: 1
+    database_size: 3253
+  - sigma_option: max_axis
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.94999999999999996
+    max_match_distance: 348
+    vote_tolerance: 0
+    max_distance_disagreement: 1.8
+    threshold: 1
+    validation_tp_rate: 0.85999999999999999
+    validation_tn_rate: 0.88
+    database_size: 3504
+  - sigma_option: k_sqrt
+    k: 1
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.2
+    threshold: 1
+    validation_tp_rate: 0.80000000000000004
+    validation_tn_rate: 0.95999999999999996
+    database_size: 3545
+  - sigma_option: k_sqrt
+    k: 1.1499999999999999
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.3
+    threshold: 1
+    validation_tp_rate: 0.69999999999999996
+    validation_tn_rate: 0.95999999999999996
+    database_size: 3550
+  - sigma_option: k_sqrt
+    k: 1.3
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.80000000000000004
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 0
+    threshold: 1
+    validation_tp_rate: 0.66000000000000003
+    validation_tn_rate: 0.97999999999999998
+    database_size: 3467
+  - sigma_option: k_sqrt
+    k: 1.45
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.5
+    threshold: 1
+    validation_tp_rate: 0.71999999999999997
     validation_tn_rate: 0.93999999999999995
-    database_size: 2486
+    database_size: 3340
+  - sigma_option: k_sqrt
+    k: 1.6000000000000001
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 321
+    vote_tolerance: 0
+    max_distance_disagreement: 1.5
+    threshold: 1
+    validation_tp_rate: 0.69999999999999996
+    validation_tn_rate: 0.93999999999999995
+    database_size: 3253
+  - sigma_option: max_axis
+    mser_delta: 4
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.8
+    threshold: 1
+    validation_tp_rate: 0.88
+    validation_tn_rate: 1
+    database_size: 3504
+  - sigma_option: k_sqrt
+    k: 1
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 1
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.8
+    threshold: 2
+    validation_tp_rate: 0.93999999999999995
+    validation_tn_rate: 0.78000000000000003
+    database_size: 4433
+  - sigma_option: k_sqrt
+    k: 1.1499999999999999
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.80000000000000004
+    max_match_distance: 303
+    vote_tolerance: 0
+    max_distance_disagreement: 0
+    threshold: 1
+    validation_tp_rate: 0.69999999999999996
+    validation_tn_rate: 0.93999999999999995
+    database_size: 4422
+  - sigma_option: k_sqrt
+    k: 1.3
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.80000000000000004
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 0
+    threshold: 1
+    validation_tp_rate: 0.73999999999999999
+    validation_tn_rate: 0.93999999999999995
+    database_size: 4317
+  - sigma_option: k_sqrt
+    k: 1.45
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.80000000000000004
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 0
+    threshold: 1
+    validation_tp_rate: 0.69999999999999996
+    validation_tn_rate: 0.92000000000000004
+    database_size: 4219
+  - sigma_option: k_sqrt
+    k: 1.6000000000000001
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 0.75
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 0
+    threshold: 1
+    validation_tp_rate: 0.66000000000000003
+    validation_tn_rate: 0.97999999999999998
+    database_size: 4094
+  - sigma_option: max_axis
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: false
+    match_ratio: 1
+    max_match_distance: 362
+    vote_tolerance: 0
+    max_distance_disagreement: 1.5
+    threshold: 2
+    validation_tp_rate: 0.92000000000000004
+    validation_tn_rate: 0.93999999999999995
+    database_size: 4405
+  - sigma_option: k_sqrt
+    k: 1
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.2
+    threshold: 1
+    validation_tp_rate: 0.85999999999999999
+    validation_tn_rate: 0.97999999999999998
+    database_size: 4433
+  - sigma_option: k_sqrt
+    k: 1.1499999999999999
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.3
+    threshold: 1
+    validation_tp_rate: 0.80000000000000004
+    validation_tn_rate: 0.95999999999999996
+    database_size: 4422
+  - sigma_option: k_sqrt
+    k: 1.3
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 0
+    vote_tolerance: 0.25
+    max_distance_disagreement: 1.5
+    threshold: 1
+    validation_tp_rate: 0.80000000000000004
+    validation_tn_rate: 0.95999999999999996
+    database_size: 4317
+  - sigma_option: k_sqrt
+    k: 1.45
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 320
+    vote_tolerance: 0
+    max_distance_disagreement: 1.2
+    threshold: 1
+    validation_tp_rate: 0.76000000000000001
+    validation_tn_rate: 0.95999999999999996
+    database_size: 4219
+  - sigma_option: k_sqrt
+    k: 1.6000000000000001
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.90000000000000002
+    max_match_distance: 334
+    vote_tolerance: 0.25
+    max_distance_disagreement: 1.2
+    threshold: 1
+    validation_tp_rate: 0.76000000000000001
+    validation_tn_rate: 0.95999999999999996
+    database_size: 4094
+  - sigma_option: max_axis
+    mser_delta: 3
+    mser_min_area: 30
+    known_place_votes: true
+    match_ratio: 0.84999999999999998
+    max_match_distance: 0
+    vote_tolerance: 0
+    max_distance_disagreement: 1.8
+    threshold: 1
+    validation_tp_rate: 0.93999999999999995
+    validation_tn_rate: 0.95999999999999996
+    database_size: 4405
 sift:
-  match_ratio: 0.90000000000000002
+  known_place_votes: true
+  match_ratio: 0.80000000000000004
   max_match_distance: 0
-  vote_tolerance: 0
-  threshold: 7
+  vote_tolerance: 0.25
+  max_distance_disagreement: 1.5
+  threshold: 3
   validation_tp_rate: 0.92000000000000004
-  validation_tn_rate: 0.85999999999999999
+  validation_tn_rate: 0.97999999999999998
   database_size: 9312
 fern:
   decision_log_odds: 22.100000000000001

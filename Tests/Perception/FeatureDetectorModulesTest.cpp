@@ -28,8 +28,8 @@ std::vector<LabelledImage> trainingImages() {
     cv::Mat grey = features::test::makeBackground(100 + i);
     const cv::Rect box =
         features::test::pasteObject(grey, 40 + 90 * i, 60 + 20 * (i % 3), 0.9 + 0.05 * i);
-    images.push_back({features::test::toBgr(grey), {box}, {}});
-    images.push_back({features::test::toBgr(features::test::makeBackground(200 + i)), {}, {}});
+    images.push_back({features::test::toBgr(grey), {box}, {}, {}});
+    images.push_back({features::test::toBgr(features::test::makeBackground(200 + i)), {}, {}, {}});
   }
   return images;
 }

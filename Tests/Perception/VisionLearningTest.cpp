@@ -58,6 +58,58 @@ TEST(VisionDataset, RendersTheSameImagesForTheSameSeedWithTrueBoxes) {
   }
 }
 
+TEST(VisionDataset, KnownPlacesGiveCutAndOccludedRobotsTheirWholeBox) {
+  DatasetSpec spec = tinySpec(1, 12, 0);
+  spec.masks = false;
+  spec.images_per_room = 4;
+  const auto samples = renderDataset(spec);
+  const auto plain = labelledImages(samples);
+  const auto known = labelledImages(samples, true);
+  ASSERT_EQ(known.size(), samples.size());
+  int cut = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    EXPECT_TRUE(plain[i].full.empty()) << "no known places asked for";
+    ASSERT_EQ(known[i].full.size(), samples[i].robots.size());
+    for (std::size_t r = 0; r < samples[i].robots.size(); ++r) {
+      const cv::Rect& b = samples[i].robot_boxes[r];
+      const bool border = b.x <= 0 || b.y <= 0 || b.x + b.width >= samples[i].bgr.cols ||
+                          b.y + b.height >= samples[i].bgr.rows;
+      const cv::Rect2d& f = known[i].full[r];
+      if (samples[i].robots[r].visible_fraction >= 0.95 && !border) {
+        EXPECT_EQ(f.height, 0.0) << "a whole robot votes with its rendered box";
+        continue;
+      }
+      ASSERT_GT(f.height, 0.0) << i << " " << r;
+      ++cut;
+      // The whole box holds the visible part (within a tenth of its height) and is at least
+      // as tall as it.
+      const double slack = 0.1 * f.height;
+      EXPECT_LE(f.y, b.y + slack);
+      EXPECT_GE(f.y + f.height, b.y + b.height - slack);
+      EXPECT_GE(f.height, b.height - slack);
+    }
+  }
+  EXPECT_GT(cut, 0) << "some training robots are cut or occluded";
+
+  // splitFeatures: a feature on a box touching the border votes only with the whole box.
+  features::FeatureSet set;
+  set.keypoints = {cv::KeyPoint(20.f, 30.f, 10.f)};
+  set.descriptors = cv::Mat::zeros(1, 128, CV_32F);
+  const std::vector<cv::Rect> boxes{cv::Rect(0, 10, 40, 50)};
+  const std::vector<cv::Rect2d> whole{cv::Rect2d(-20, 10, 80, 100)};
+  cv::Mat obstacle, background;
+  std::vector<features::FeatureVote> votes;
+  features::splitFeatures(set, boxes, 8, obstacle, background, &votes, {640, 480});
+  ASSERT_EQ(votes.size(), 1u);
+  EXPECT_FALSE(votes[0].valid());
+  features::splitFeatures(set, boxes, 8, obstacle, background, &votes, {640, 480}, nullptr, &whole);
+  ASSERT_EQ(votes.size(), 1u);
+  ASSERT_TRUE(votes[0].valid());
+  EXPECT_FLOAT_EQ(votes[0].dy, (110.f - 30.f) / 10.f);
+  EXPECT_FLOAT_EQ(votes[0].height, 10.f);
+  EXPECT_FLOAT_EQ(votes[0].dx, (20.f - 20.f) / 10.f);
+}
+
 TEST(VisionEvaluation, ScoresImagesAtEveryThresholdFromOnePass) {
   VisionSample positive;
   positive.has_obstacle = true;

@@ -16,12 +16,13 @@ bool inside(const cv::KeyPoint& keypoint, const cv::Rect& box, int margin) {
 void splitFeatures(const FeatureSet& features, const std::vector<cv::Rect>& obstacles,
                    int background_margin_px, cv::Mat& obstacle, cv::Mat& background,
                    std::vector<FeatureVote>* votes, cv::Size image_size,
-                   const std::vector<bool>* whole) {
+                   const std::vector<bool>* whole, const std::vector<cv::Rect2d>* full) {
   obstacle.release();
   background.release();
   if (votes) votes->clear();
   for (int i = 0; i < features.size(); ++i) {
     const cv::Rect* first_box = nullptr;
+    const cv::Rect2d* first_full = nullptr;
     bool first_whole = true;
     bool near_box = false;
     for (std::size_t b = 0; b < obstacles.size(); ++b) {
@@ -29,6 +30,8 @@ void splitFeatures(const FeatureSet& features, const std::vector<cv::Rect>& obst
       if (!first_box && inside(features.keypoints[i], box, 0)) {
         first_box = &box;
         first_whole = !whole || b >= whole->size() || (*whole)[b];
+        if (full && b < full->size() && (*full)[b].height > 0.0 && (*full)[b].width > 0.0)
+          first_full = &(*full)[b];
       }
       near_box = near_box || inside(features.keypoints[i], box, background_margin_px);
     }
@@ -40,7 +43,13 @@ void splitFeatures(const FeatureSet& features, const std::vector<cv::Rect>& obst
       const bool cut = b.x <= 0 || b.y <= 0 || b.x + b.width >= image_size.width ||
                        b.y + b.height >= image_size.height;
       FeatureVote v;
-      if (!cut && first_whole && k.size > 0.f) {
+      if (first_full && k.size > 0.f) {
+        const cv::Rect2d& f = *first_full;
+        v.dx = static_cast<float>((f.x + 0.5 * f.width - k.pt.x) / k.size);
+        v.dy = static_cast<float>((f.y + f.height - k.pt.y) / k.size);
+        v.height = static_cast<float>(f.height / k.size);
+        v.width = static_cast<float>(f.width / k.size);
+      } else if (!cut && first_whole && k.size > 0.f) {
         v.dx = (static_cast<float>(b.x) + 0.5f * static_cast<float>(b.width) - k.pt.x) / k.size;
         v.dy = (static_cast<float>(b.y + b.height) - k.pt.y) / k.size;
         v.height = static_cast<float>(b.height) / k.size;
@@ -83,7 +92,7 @@ DescriptorDatabase trainDescriptorDatabase(FeatureExtractor& extractor,
     cv::Mat obstacle, background;
     std::vector<FeatureVote> votes;
     splitFeatures(features, labelled.obstacles, parameters.background_margin_px, obstacle,
-                  background, &votes, grey.size(), &labelled.whole);
+                  background, &votes, grey.size(), &labelled.whole, &labelled.full);
     local.obstacle_features += obstacle.rows;
     local.background_features += background.rows;
     database.add(obstacle, FeatureLabel::obstacle, &votes);

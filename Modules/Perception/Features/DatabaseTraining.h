@@ -20,6 +20,11 @@ struct LabelledImage {
   /// Per box, whether it shows the whole obstacle (not occluded); empty: every box that does
   /// not touch the image border. Only whole boxes give features votes (FeatureVote).
   std::vector<bool> whole;
+  /// Per box, the image box of the whole obstacle when it is known from its position (e.g.
+  /// the known place projected through the camera; it may extend beyond the image); a box of
+  /// zero height: unknown. Where known, the box's features vote with it even when the
+  /// obstacle is cut by the border or occluded.
+  std::vector<cv::Rect2d> full;
 };
 
 /// How a database is built.
@@ -40,12 +45,14 @@ struct DatabaseTrainingReport {
 };
 
 /// The features of one labelled image split into obstacle and background descriptors; each
-/// obstacle feature's vote (where its box is, in units of its size) if asked — invalid when the
-/// box touches the image border (`image_size`) or is not whole (`whole`, per box, if given).
+/// obstacle feature's vote (where its box is, in units of its size) if asked: from the box's
+/// `full` box where known, else from the box itself — invalid when it touches the image border
+/// (`image_size`) or is not whole (`whole`, per box, if given).
 void splitFeatures(const FeatureSet& features, const std::vector<cv::Rect>& obstacles,
                    int background_margin_px, cv::Mat& obstacle, cv::Mat& background,
                    std::vector<FeatureVote>* votes = nullptr, cv::Size image_size = {},
-                   const std::vector<bool>* whole = nullptr);
+                   const std::vector<bool>* whole = nullptr,
+                   const std::vector<cv::Rect2d>* full = nullptr);
 
 /// Builds a database with `extractor` (its kind and parameters are stored in it).
 DescriptorDatabase trainDescriptorDatabase(FeatureExtractor& extractor,

@@ -35,6 +35,8 @@ std::string describe(const TunedCandidate& c) {
   s << c.method;
   if (!c.sigma_option.empty()) s << " " << c.sigma_option;
   if (c.sigma_option == "k_sqrt") s << " K=" << c.k;
+  if (c.mser_delta > 0) s << " delta=" << c.mser_delta << " min_area=" << c.mser_min_area;
+  if (c.method != "fern") s << (c.known_places ? " known-place votes" : "");
   if (c.method != "fern")
     s << " ratio=" << c.rule.ratio << " max_distance=" << c.rule.max_distance
       << " vote_tolerance=" << c.rule.vote_tolerance
@@ -51,9 +53,14 @@ void writeCandidate(YAML::Emitter& out, const TunedCandidate& c) {
   out << YAML::BeginMap;
   if (!c.sigma_option.empty()) out << YAML::Key << "sigma_option" << YAML::Value << c.sigma_option;
   if (c.sigma_option == "k_sqrt") out << YAML::Key << "k" << YAML::Value << c.k;
+  if (c.mser_delta > 0) {
+    out << YAML::Key << "mser_delta" << YAML::Value << c.mser_delta;
+    out << YAML::Key << "mser_min_area" << YAML::Value << c.mser_min_area;
+  }
   if (c.method == "fern") {
     out << YAML::Key << "decision_log_odds" << YAML::Value << c.decision_log_odds;
   } else {
+    out << YAML::Key << "known_place_votes" << YAML::Value << c.known_places;
     out << YAML::Key << "match_ratio" << YAML::Value << c.rule.ratio;
     out << YAML::Key << "max_match_distance" << YAML::Value << c.rule.max_distance;
     out << YAML::Key << "vote_tolerance" << YAML::Value << c.rule.vote_tolerance;
@@ -101,8 +108,10 @@ features::DogSiftParameters cappedDogParameters() {
   return p;
 }
 
-features::MserSiftParameters mserParameters(const std::string& sigma_option, double k) {
+features::MserSiftParameters mserParameters(const std::string& sigma_option, double k,
+                                            const features::MserParameters& mser) {
   features::MserSiftParameters p;
+  p.mser = mser;
   p.sigma_option = sigma_option;
   if (sigma_option == "k_sqrt") p.k = k;
   return p;
@@ -116,6 +125,10 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
   const std::vector<VisionSample> validation =
       renderDataset(validationSpec(o.seed), progressOf(o, "render validation"));
   const std::vector<features::LabelledImage> train_images = labelledImages(training);
+  const std::vector<features::LabelledImage> train_images_known = labelledImages(training, true);
+  auto imagesFor = [&](bool known) -> const std::vector<features::LabelledImage>& {
+    return known ? train_images_known : train_images;
+  };
 
   // Colour map from the training masks, checked on the validation masks.
   ColorTableLearner learner;
@@ -145,21 +158,37 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
   struct Option {
     std::string sigma;
     double k;
+    bool known;
+    features::MserParameters mser;
   };
   std::vector<Option> options;
-  for (double k : o.k_grid) options.push_back({"k_sqrt", k});
-  options.push_back({"max_axis", 0.0});
+  for (const auto& [delta, min_area] : o.mser_delta_min_area) {
+    features::MserParameters mser;
+    mser.delta = delta;
+    mser.min_area = min_area;
+    for (bool known : o.known_place_votes) {
+      for (double k : o.k_grid) options.push_back({"k_sqrt", k, known, mser});
+      options.push_back({"max_axis", 0.0, known, mser});
+    }
+  }
   double best_accuracy = -1.0;
   std::unique_ptr<SiftRecognizer> best;
   for (const Option& option : options) {
-    auto recognizer =
-        std::make_unique<SiftRecognizer>(mserParameters(option.sigma, option.k), o.database);
-    recognizer->train(train_images);
+    auto recognizer = std::make_unique<SiftRecognizer>(
+        mserParameters(option.sigma, option.k, option.mser), o.database);
+    recognizer->train(imagesFor(option.known));
     const SiftTuning tuned = tuneSift(*recognizer, validation, o.max_threshold, o.sift_grid);
-    TunedCandidate c{"mser_sift",      option.sigma,
-                     option.k,         tuned.threshold,
-                     tuned.validation, recognizer->database().size(),
-                     tuned.rule,       0.0};
+    TunedCandidate c{"mser_sift",
+                     option.sigma,
+                     option.k,
+                     tuned.threshold,
+                     tuned.validation,
+                     recognizer->database().size(),
+                     tuned.rule,
+                     0.0,
+                     option.known,
+                     option.mser.delta,
+                     option.mser.min_area};
     say(o, describe(c));
     result.mser_candidates.push_back(c);
     if (c.validation.accuracy() > best_accuracy + 1e-12) {
@@ -173,14 +202,24 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
 
   // DoG-SIFT baseline: the same databases and classifier, threshold tuned the same way.
   {
-    SiftRecognizer sift(o.dog, o.database);
-    sift.train(train_images);
-    const SiftTuning tuned =
-        tuneSift(sift, validation, o.max_threshold, o.sift_grid, progressOf(o, "sift validation"));
-    result.sift = {"sift",     "", 0.0, tuned.threshold, tuned.validation, sift.database().size(),
-                   tuned.rule, 0.0};
-    say(o, describe(result.sift));
-    sift.save((learned_dir / "dog_sift_database.bin").string());
+    double best_sift = -1.0;
+    std::unique_ptr<SiftRecognizer> chosen;
+    for (bool known : o.known_place_votes) {
+      auto sift = std::make_unique<SiftRecognizer>(o.dog, o.database);
+      sift->train(imagesFor(known));
+      const SiftTuning tuned = tuneSift(*sift, validation, o.max_threshold, o.sift_grid,
+                                        progressOf(o, "sift validation"));
+      const TunedCandidate c{
+          "sift",     "",  0.0,  tuned.threshold, tuned.validation, sift->database().size(),
+          tuned.rule, 0.0, known};
+      say(o, describe(c));
+      if (c.validation.accuracy() > best_sift + 1e-12) {
+        best_sift = c.validation.accuracy();
+        result.sift = c;
+        chosen = std::move(sift);
+      }
+    }
+    chosen->save((learned_dir / "dog_sift_database.bin").string());
     result.files.push_back("dog_sift_database.bin");
   }
 
@@ -191,8 +230,9 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
     ferns->train(train_images);
     const FernTuning tuned =
         tuneFern(*ferns, validation, o.max_threshold, progressOf(o, "fern validation"));
-    result.fern = {"fern",           "", 0.0, tuned.threshold,
-                   tuned.validation, 0,  {},  tuned.decision_log_odds};
+    result.fern = {
+        "fern", "", 0.0, tuned.threshold, tuned.validation, 0, {}, tuned.decision_log_odds,
+        false,  0,  0};
     say(o, describe(result.fern));
     ferns->save((learned_dir / "fern_model.bin").string());
     result.files.push_back("fern_model.bin");

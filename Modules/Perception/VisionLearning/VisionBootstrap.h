@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "Modules/Perception/Color/ColorTableLearner.h"
@@ -34,6 +35,12 @@ struct BootstrapOptions {
   std::vector<double> k_grid{1.0, 1.15, 1.3, 1.45, 1.6};  ///< K values for sigma = K sqrt(.)
   int max_threshold = 15;
   SiftTuningGrid sift_grid;  ///< match rules tried with every threshold (MSER-SIFT and SIFT)
+  /// Databases tried without and with votes from the robots' known places (labelledImages);
+  /// the validation set chooses, for MSER-SIFT and SIFT alike.
+  std::vector<bool> known_place_votes{false, true};
+  /// MSER-SIFT's regions tried (delta, smallest area; the rest as MserParameters): the
+  /// features library's default first, then denser ones; the validation set chooses.
+  std::vector<std::pair<int, int>> mser_delta_min_area{{5, 60}, {4, 30}, {3, 30}};
   bool train_fern = true;
   ColorTableLearningParameters color;
   features::DatabaseTrainingParameters database;
@@ -54,6 +61,9 @@ struct TunedCandidate {
   int database_size = 0;         ///< descriptors kept (0 for fern)
   features::MatchRule rule;      ///< mser_sift, sift: tuned with the threshold
   double decision_log_odds = 0;  ///< fern: tuned with the threshold
+  bool known_places = false;     ///< mser_sift, sift: votes from the known places too
+  int mser_delta = 0;            ///< mser_sift: MSER delta and smallest region (pixels)
+  int mser_min_area = 0;
 };
 
 /// Everything the bootstrap chose and wrote.
@@ -71,7 +81,9 @@ struct BootstrapResult {
 BootstrapResult runBootstrap(const BootstrapOptions& options,
                              const std::filesystem::path& learned_dir);
 
-/// The MSER-SIFT parameters for an option and K (the rest as in the features library).
-features::MserSiftParameters mserParameters(const std::string& sigma_option, double k);
+/// The MSER-SIFT parameters for an option, K and MSER regions (the rest as in the features
+/// library).
+features::MserSiftParameters mserParameters(const std::string& sigma_option, double k,
+                                            const features::MserParameters& mser = {});
 
 }  // namespace cuefusion::vision

@@ -120,14 +120,77 @@ std::vector<std::vector<int>> drawSubsets(int total, int pick, int repeats, std:
   return subsets;
 }
 
-std::vector<features::LabelledImage> labelledImages(const std::vector<VisionSample>& samples) {
+cv::Rect2d projectedRobotBox(const VisionSample& sample, const GroundTruthObstacle& robot,
+                             double height_m) {
+  const ImageCamera camera = cameraOf(sample);
+  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2.0 * 3.14159265358979323846 * k / 16.0;
+    for (const double z : {0.0, height_m}) {
+      const Eigen::Vector3d p(robot.position_m.x() + robot.radius_m * std::cos(a),
+                              robot.position_m.y() + robot.radius_m * std::sin(a), z);
+      const auto pixel = projectToImage(camera.matrix.camera_to_robot, camera.info, p, 0.05);
+      if (!pixel) return {};
+      x0 = std::min(x0, pixel->x());
+      x1 = std::max(x1, pixel->x());
+      y0 = std::min(y0, pixel->y());
+      y1 = std::max(y1, pixel->y());
+    }
+  }
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+namespace {
+double medianOf(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+bool touchesBorder(const cv::Rect& b, const cv::Mat& image) {
+  return b.x <= 0 || b.y <= 0 || b.x + b.width >= image.cols || b.y + b.height >= image.rows;
+}
+}  // namespace
+
+std::vector<features::LabelledImage> labelledImages(const std::vector<VisionSample>& samples,
+                                                    bool known_places) {
   std::vector<features::LabelledImage> images;
   images.reserve(samples.size());
   for (const VisionSample& s : samples) {
-    features::LabelledImage image{s.bgr, s.robot_boxes, {}};
+    features::LabelledImage image{s.bgr, s.robot_boxes, {}, {}};
     for (const GroundTruthObstacle& robot : s.robots)
       image.whole.push_back(robot.visible_fraction >= 0.95);
     images.push_back(std::move(image));
+  }
+  if (!known_places) return images;
+  // Projected box -> rendered box, from the whole robots (in units of the projected height).
+  std::vector<double> dx, dy, h, w;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    for (std::size_t r = 0; r < samples[i].robots.size(); ++r) {
+      const cv::Rect& b = samples[i].robot_boxes[r];
+      if (!images[i].whole[r] || touchesBorder(b, samples[i].bgr)) continue;
+      const cv::Rect2d p = projectedRobotBox(samples[i], samples[i].robots[r]);
+      if (!(p.height > 1.0)) continue;
+      dx.push_back((b.x + 0.5 * b.width - (p.x + 0.5 * p.width)) / p.height);
+      dy.push_back((b.y + b.height - (p.y + p.height)) / p.height);
+      h.push_back(b.height / p.height);
+      w.push_back(b.width / p.height);
+    }
+  if (h.size() < 3) return images;  // too few whole robots to map the convention
+  const double mdx = medianOf(dx), mdy = medianOf(dy), mh = medianOf(h), mw = medianOf(w);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    images[i].full.assign(samples[i].robots.size(), cv::Rect2d());
+    for (std::size_t r = 0; r < samples[i].robots.size(); ++r) {
+      if (images[i].whole[r] && !touchesBorder(samples[i].robot_boxes[r], samples[i].bgr))
+        continue;  // its rendered box is whole: votes from it, as without known places
+      const cv::Rect2d p = projectedRobotBox(samples[i], samples[i].robots[r]);
+      if (!(p.height > 1.0)) continue;
+      const double cx = p.x + 0.5 * p.width + mdx * p.height;
+      const double bottom = p.y + p.height + mdy * p.height;
+      const double height = mh * p.height, width = mw * p.height;
+      images[i].full[r] = cv::Rect2d(cx - 0.5 * width, bottom - height, width, height);
+    }
   }
   return images;
 }

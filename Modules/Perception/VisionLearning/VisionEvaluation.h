@@ -66,8 +66,19 @@ int bestThreshold(const std::vector<ImageEvidence>& evidence, int max_threshold 
 /// `repeats` random subsets of `pick` image indices out of `total` (without replacement).
 std::vector<std::vector<int>> drawSubsets(int total, int pick, int repeats, std::uint64_t seed);
 
+/// The image box of a robot's known place: its footprint cylinder (radius_m, `height_m`)
+/// projected through the sample's camera, not clipped to the image; zero height when any of
+/// it is behind the camera.
+cv::Rect2d projectedRobotBox(const VisionSample& sample, const GroundTruthObstacle& robot,
+                             double height_m = 0.58);
+
 /// Training images for the features library: every visible robot's box is an obstacle box.
-std::vector<features::LabelledImage> labelledImages(const std::vector<VisionSample>& samples);
+/// With `known_places`, robots cut by the image border or occluded get their whole box from
+/// their known place (LabelledImage::full, so their features vote too): the projected box
+/// mapped onto the rendered-box convention by the median offsets (centre, bottom) and ratios
+/// (height, width) of the whole, uncut robots of these samples.
+std::vector<features::LabelledImage> labelledImages(const std::vector<VisionSample>& samples,
+                                                    bool known_places = false);
 
 /// Result of the paper's test protocol for one method.
 struct ProtocolResult {

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "Framework/Error.h"
+#include "Framework/Parameters.h"
 
 namespace cuefusion::vision {
 namespace {
@@ -42,6 +43,23 @@ double learnedK(const std::filesystem::path& learned_dir) {
     }
   }
   return best_k;
+}
+
+bool learnedKnownPlaces(const std::filesystem::path& learned_dir) {
+  const auto file = learned_dir / "vision_tuning.yaml";
+  if (!std::filesystem::exists(file)) return false;
+  const YAML::Node node = YAML::LoadFile(file.string());
+  return node["mser_sift"] && node["mser_sift"]["known_place_votes"] &&
+         node["mser_sift"]["known_place_votes"].as<bool>();
+}
+
+features::MserParameters learnedMserRegions(const std::filesystem::path& learned_dir) {
+  const auto file = learned_dir / "mser_sift_database.bin";
+  if (!std::filesystem::exists(file)) return {};
+  const features::DescriptorDatabase database = features::DescriptorDatabase::load(file);
+  features::MserSiftParameters p;
+  cuefusion::ParameterReader::read(YAML::Load(database.extractor_yaml), file.string(), p);
+  return p.mser;
 }
 
 ExperimentRun::ExperimentRun(std::uint64_t seed, std::filesystem::path learned_dir,
@@ -86,9 +104,10 @@ std::unique_ptr<Recognizer> ExperimentRun::loadLearned(Method method, int* thres
 
 std::unique_ptr<Recognizer> ExperimentRun::trainMser(const std::string& sigma_option, double k,
                                                      int* threshold) {
-  auto recognizer = std::make_unique<SiftRecognizer>(mserParameters(sigma_option, k),
-                                                     features::DatabaseTrainingParameters{});
-  recognizer->train(labelledImages(training()));
+  auto recognizer = std::make_unique<SiftRecognizer>(
+      mserParameters(sigma_option, k, learnedMserRegions(learned_dir_)),
+      features::DatabaseTrainingParameters{});
+  recognizer->train(labelledImages(training(), learnedKnownPlaces(learned_dir_)));
   // Tuned as `learn vision` does: match rule and threshold on the validation set.
   const SiftTuning tuned =
       tuneSift(*recognizer, validation(), BootstrapOptions{}.max_threshold, SiftTuningGrid{},
@@ -114,8 +133,9 @@ Stat ExperimentRun::trainingTime(Method method, int images) {
     const std::vector<features::LabelledImage> one = labelledImages({set[index]});
     std::unique_ptr<Recognizer> r;
     if (method == Method::mser_sift)
-      r = std::make_unique<SiftRecognizer>(mserParameters("k_sqrt", learnedK(learned_dir_)),
-                                           features::DatabaseTrainingParameters{});
+      r = std::make_unique<SiftRecognizer>(
+          mserParameters("k_sqrt", learnedK(learned_dir_), learnedMserRegions(learned_dir_)),
+          features::DatabaseTrainingParameters{});
     else if (method == Method::sift)
       r = std::make_unique<SiftRecognizer>(cappedDogParameters(),
                                            features::DatabaseTrainingParameters{});

@@ -55,6 +55,14 @@ class ExperimentRun {
 /// The K learned by `learn vision` (vision_tuning.yaml), or 1.3 when there is none.
 double learnedK(const std::filesystem::path& learned_dir);
 
+/// Whether the learned MSER-SIFT database used votes from the known places
+/// (vision_tuning.yaml mser_sift.known_place_votes; false when absent).
+bool learnedKnownPlaces(const std::filesystem::path& learned_dir);
+
+/// The MSER regions the learned MSER-SIFT database was built with (its extractor parameters),
+/// or the defaults when there is no database.
+features::MserParameters learnedMserRegions(const std::filesystem::path& learned_dir);
+
 /// Draws accuracy against threshold (two curves: TP and TN rates, %) as a PNG.
 void plotThresholdCurve(const std::vector<Confusion>& by_threshold, int chosen,
                         const std::filesystem::path& png);

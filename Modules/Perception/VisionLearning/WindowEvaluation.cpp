@@ -32,7 +32,8 @@ cv::Rect negativeWindow(const cv::Size& image, const std::vector<cv::Rect>& robo
 SiftRecognizer trainOnCsv(const std::vector<CsvImage>& images,
                           const features::MserSiftParameters& parameters) {
   std::vector<features::LabelledImage> labelled;
-  for (const CsvImage& image : images) labelled.push_back({loadCsvImage(image), image.robots, {}});
+  for (const CsvImage& image : images)
+    labelled.push_back({loadCsvImage(image), image.robots, {}, {}});
   SiftRecognizer recognizer(parameters, features::DatabaseTrainingParameters{});
   recognizer.train(labelled);
   return recognizer;
