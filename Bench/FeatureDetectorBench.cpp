@@ -41,7 +41,7 @@ const std::vector<LabelledImage>& frames() {
           sim2d::demoView(scene, i % 10, 0.4 * std::sin(0.9 * i), 0.25 + 0.05 * (i % 3));
       sim2d::RenderedFrame frame =
           renderer.render(scene, view, false, static_cast<std::uint64_t>(i));
-      LabelledImage labelled{frame.bgr, {}, {}};
+      LabelledImage labelled{frame.bgr, {}, {}, {}};
       for (const GroundTruthObstacle& o : frame.visible)
         if (o.in_view && o.is_robot)
           labelled.obstacles.emplace_back(o.box_x_px, o.box_y_px, o.box_width_px, o.box_height_px);
