@@ -12,8 +12,8 @@ namespace {
 
 class CrossingOracle : public ::testing::TestWithParam<int> {};
 
-// DISABLED: this is issue 5's acceptance test and it fails today (at dba2cd7 seeds 1 and 4
-// pass; 2, 3 and 5 do not reach the goal by 60 s; docs/results-navigation.md).
+// DISABLED: this is issue 5's acceptance test and it fails today (at 195306f seeds 1-3 pass;
+// 4 and 5 do not reach the goal by 60 s, 5 also collides; docs/results-navigation.md).
 // It stays as it is, unloosened, and is enabled by removing the prefix once the fused
 // pipeline passes it (it costs about 0.4 s of CPU for the five seeds). Run it with
 // `build/r/bin/test_scenarios --gtest_also_run_disabled_tests`.
