@@ -48,25 +48,25 @@ schemes:
   vm:
     distance:
       degree: 0
-      coefficients: [0.2927281469]
-      offset: -0.2142111163
-      distance_range_m: [0.3884419811, 4.468322061]
-      bearing_range_rad: [-0.5400330016, 0.5179649042]
+      coefficients: [0.1962760193]
+      offset: -0.2061976608
+      distance_range_m: [0.2105915057, 5.175643365]
+      bearing_range_rad: [-0.5489121123, 0.4962346372]
       min_error: 0.001
       fit:
-        train_rmse: 0.3519749305
-        validation_rmse: 0.3554114483
-        mean_abs_error: 0.2927281469
-        samples: 265
+        train_rmse: 0.3240487317
+        validation_rmse: 0.3259813283
+        mean_abs_error: 0.1962760193
+        samples: 478
     bearing:
       degree: 2
-      coefficients: [0.002327192894, -0.01177702129, -0.004654849654, 0.01984450428, -0.0135650355, 0.02897821071]
-      offset: 0.0025340614
-      distance_range_m: [0.3884419811, 4.468322061]
-      bearing_range_rad: [-0.5400330016, 0.5179649042]
+      coefficients: [0.002346609349, -0.005522591198, -0.005225908142, 0.03785235664, 7.281711469e-05, 0.0159062044]
+      offset: 0.0007686348153
+      distance_range_m: [0.2105915057, 5.175643365]
+      bearing_range_rad: [-0.5489121123, 0.4962346372]
       min_error: 0.001
       fit:
-        train_rmse: 0.01611817844
-        validation_rmse: 0.01714603915
-        mean_abs_error: 0.01473328706
-        samples: 265
+        train_rmse: 0.01676512135
+        validation_rmse: 0.01720540527
+        mean_abs_error: 0.01456407561
+        samples: 478

@@ -280,29 +280,37 @@ int ObstacleModel::mergeTracks() {
       if (gone[other]) continue;
       const Eigen::Vector2d a = tracks_[keep].filter.position();
       const Eigen::Vector2d b = tracks_[other].filter.position();
-      bool same = (a - b).norm() < params.merge_distance_m;
-      // Occlusion: the farther of the two, if only cameras saw it, is hidden by the nearer.
+      const bool duplicate = (a - b).norm() < params.merge_distance_m;
+      // Occlusion: the farther of the two, if only cameras saw it, is hidden by the nearer --
+      // when the nearer is a confirmed obstacle whose bearing is known (not a sonar cone: a
+      // one-off false detection or a cone axis must not swallow a real track).
       const bool other_farther = b.norm() > a.norm();
       const Track& far = other_farther ? tracks_[other] : tracks_[keep];
-      const Eigen::Vector2d near = other_farther ? a : b;
-      const double half_width = std::atan2(params.obstacle_radius_m, std::max(near.norm(), 0.05)) +
-                                params.occlusion_bearing_margin_rad;
+      const Track& near = other_farther ? tracks_[keep] : tracks_[other];
+      const Eigen::Vector2d near_position = near.filter.position();
+      const double near_distance = std::max(near_position.norm(), 0.05);
+      const double half_width = std::atan2(params.obstacle_radius_m, near_distance);
+      const Eigen::Vector2d across(-near_position.y() / near_distance,
+                                   near_position.x() / near_distance);
+      const double near_bearing_std =
+          std::sqrt(std::max(0.0, across.dot(near.filter.positionCovariance() * across))) /
+          near_distance;
       const double bearing_difference =
           std::abs(normalizeAngle(std::atan2(a.y(), a.x()) - std::atan2(b.y(), b.x())));
-      if ((far.schemes & scheme_us) == 0U && bearing_difference <= half_width) same = true;
-      if (!same) continue;
-      // The nearer of an occluding pair is the obstacle; otherwise the established track.
-      std::size_t winner = keep;
-      std::size_t loser = other;
-      if (bearing_difference <= half_width && (a - b).norm() >= params.merge_distance_m &&
-          !other_farther) {
-        winner = other;
-        loser = keep;
+      const bool occluded = (far.schemes & scheme_us) == 0U &&
+                            near.updates >= params.confirmed_updates &&
+                            near_bearing_std <= half_width &&
+                            bearing_difference <= half_width + params.occlusion_bearing_margin_rad;
+      if (!duplicate && !occluded) continue;
+      // A duplicate joins the established track; a hidden track joins the one hiding it.
+      const std::size_t winner = duplicate || other_farther ? keep : other;
+      const std::size_t loser = winner == keep ? other : keep;
+      if (duplicate) {
+        tracks_[winner].updates = std::max(tracks_[winner].updates, tracks_[loser].updates);
+        tracks_[winner].last_seen_s =
+            std::max(tracks_[winner].last_seen_s, tracks_[loser].last_seen_s);
       }
       tracks_[winner].schemes |= tracks_[loser].schemes;
-      tracks_[winner].updates = std::max(tracks_[winner].updates, tracks_[loser].updates);
-      tracks_[winner].last_seen_s =
-          std::max(tracks_[winner].last_seen_s, tracks_[loser].last_seen_s);
       gone[loser] = true;
       ++merged;
       if (loser == keep) break;
