@@ -12,12 +12,11 @@ namespace {
 
 class CrossingOracle : public ::testing::TestWithParam<int> {};
 
-// DISABLED: this is issue 5's acceptance test and it fails today (at 195306f seeds 1-3 pass;
-// 4 and 5 do not reach the goal by 60 s, 5 also collides; docs/results-navigation.md).
-// It stays as it is, unloosened, and is enabled by removing the prefix once the fused
-// pipeline passes it (it costs about 0.4 s of CPU for the five seeds). Run it with
-// `build/r/bin/test_scenarios --gtest_also_run_disabled_tests`.
-TEST_P(CrossingOracle, DISABLED_ReachesGoalWithoutCollision) {
+// Issue 5's acceptance test on the oracle percepts (the full pipeline's `crossing` is the demo:
+// too slow for five seeds in CI). Enabled at 4e043c8, where all five seeds pass every predicate
+// (minimum clearances 0.44 / 0.09 / 0.05 / 0.37 / 0.06 m; about 0.2 s of CPU for the five); the
+// 100-trial rates in docs/results-navigation.md say how often other seeds fail.
+TEST_P(CrossingOracle, ReachesGoalWithoutCollision) {
   const auto root = defaultConfigRoot();
   const auto location = sim2d::resolveScenario(root, "crossing-oracle");
   sim2d::SimulatorOptions options;
