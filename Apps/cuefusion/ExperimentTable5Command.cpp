@@ -162,7 +162,7 @@ int runExperimentTable5(const std::vector<std::string>& argv) {
               0.1 * unit(rng) * Eigen::Vector2d(std::cos(heading), std::sin(heading));
           break;
         }
-        if (placed.size() < static_cast<std::size_t>(k + 1)) rig.parkObstacle(k);
+        if (placed.size() < static_cast<std::size_t>(k) + 1) rig.parkObstacle(k);
       }
       rig.step();  // settle the teleports
       std::unique_ptr<ObstacleModel> tracker = rig.makeObstacleModel(models);
