@@ -143,7 +143,7 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   for (const auto& policy : policies) {
     std::vector<double> collided, reached, times, clearances;
     for (int i = 0; i < trials; ++i) {
-      const auto seed = static_cast<std::uint64_t>(first_seed + i);
+      const auto seed = static_cast<std::uint64_t>(first_seed) + static_cast<std::uint64_t>(i);
       const Trial t = runTrial(scenario, root, policy, seed, args.has("trace"));
       collided.push_back(t.collided ? 1.0 : 0.0);
       reached.push_back(t.reached ? 1.0 : 0.0);

@@ -174,7 +174,7 @@ void plotThresholdCurve(const std::vector<Confusion>& by_threshold, int chosen,
   cv::rectangle(img, {left, top}, {w - right, h - bottom}, cv::Scalar(0, 0, 0));
   cv::line(img, {px(chosen), top}, {px(chosen), h - bottom}, cv::Scalar(160, 160, 160), 1,
            cv::LINE_AA);
-  auto curve = [&](auto rate, cv::Scalar color) {
+  auto curve = [&](auto rate, const cv::Scalar& color) {
     for (int t = 1; t < n; ++t)
       cv::line(img, {px(t), py(rate(by_threshold[static_cast<std::size_t>(t - 1)]))},
                {px(t + 1), py(rate(by_threshold[static_cast<std::size_t>(t)]))}, color, 2,

@@ -32,6 +32,7 @@ cv::Rect negativeWindow(const cv::Size& image, const std::vector<cv::Rect>& robo
 SiftRecognizer trainOnCsv(const std::vector<CsvImage>& images,
                           const features::MserSiftParameters& parameters) {
   std::vector<features::LabelledImage> labelled;
+  labelled.reserve(images.size());
   for (const CsvImage& image : images)
     labelled.push_back({loadCsvImage(image), image.robots, {}, {}});
   SiftRecognizer recognizer(parameters, features::DatabaseTrainingParameters{});
