@@ -35,7 +35,8 @@ struct Harness {
     pose.valid = true;
   }
   void target(double x, double y) { motion.target_field.translation_m = {x, y}; }
-  void obstacle(int id, double x, double y, double sigma = 0.0, Eigen::Vector2d v = {0, 0}) {
+  void obstacle(int id, double x, double y, double sigma = 0.0,
+                const Eigen::Vector2d& v = Eigen::Vector2d(0, 0)) {
     TrackedObstacle o;
     o.id = id;
     o.position_m = {x, y};

@@ -162,7 +162,7 @@ class CsvSetTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir); }
   /// Writes rendered samples as PNGs and a CSV (robot boxes as label 0, plus a ball line).
   std::filesystem::path writeSet(const std::string& name, const std::vector<VisionSample>& set) {
-    const auto csv = dir / (name + ".csv");
+    auto csv = dir / (name + ".csv");
     std::ofstream out(csv);
     out << "filename,label,x_min,y_min,x_max,y_max\n";
     for (std::size_t i = 0; i < set.size(); ++i) {

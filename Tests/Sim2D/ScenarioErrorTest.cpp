@@ -10,7 +10,7 @@
 namespace cuefusion::sim2d {
 namespace {
 
-const char* kValid = R"(name: t
+const char* const kValid = R"(name: t
 duration_s: 10
 robots:
   - id: 0
