@@ -53,18 +53,13 @@ fusion::SchemeFrame matchTracks(const TrackedObstacles& tracks, const GroundTrut
   std::vector<int> found;
   for (const auto& t : tracks.obstacles) {
     if (confirmed_only && !t.confirmed) continue;
-    const Eigen::Vector2d radial = t.position_m.normalized();
-    const Eigen::Vector2d tangential(-radial.y(), radial.x());
-    const double bearing_std =
-        std::sqrt(std::max(0.0, tangential.dot(t.position_covariance * tangential))) /
-        std::max(t.distance_m, 0.1);
     const GroundTruthObstacle* best = nullptr;
     double best_cost = 1e9;
     for (const auto& o : truth.obstacles) {
       if (!o.is_robot) continue;
       const double db = std::abs(normalizeAngle(t.bearing_rad - o.bearing_rad));
       const double dd = std::abs(t.distance_m - o.distance_m);
-      if (db > 0.2 + std::atan2(o.radius_m, o.distance_m) + 2.58 * bearing_std ||
+      if (db > 0.2 + std::atan2(o.radius_m, o.distance_m) + 2.58 * t.bearing_std_rad ||
           dd > 0.4 + 0.25 * o.distance_m)
         continue;
       if (db + dd < best_cost) {

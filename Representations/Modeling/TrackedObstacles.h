@@ -19,6 +19,7 @@ struct TrackedObstacle {
   int updates = 0;
   unsigned schemes = 0;               ///< bit mask of ObstacleScheme seen in the last update
   double distance_std_m = 0.0;        ///< radial std of the position estimate
+  double bearing_std_rad = 0.0;       ///< its tangential std, as an angle
   bool temporally_corrected = false;  ///< last update's distance came from Eq. 4
   /// Updated often enough to be an obstacle, not a one-off false detection (tentative tracks
   /// are reported too, for inspection; what acts on obstacles uses the confirmed ones).

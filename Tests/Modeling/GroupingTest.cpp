@@ -100,3 +100,17 @@ TEST(Grouping, SonarOnlyGroupSitsOnTheConeAxisWithWideBearing) {
 
 }  // namespace
 }  // namespace cuefusion
+
+namespace cuefusion {
+namespace {
+
+TEST(PolarCovariance, PolarStdRecoversTheAxesItWasBuiltFrom) {
+  const double bearing = 0.7;
+  const Eigen::Vector2d position = 2.0 * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+  const PolarStd spread = polarStd(position, polarCovariance(bearing, 0.15, 0.06));
+  EXPECT_NEAR(spread.distance_std_m, 0.15, 1e-12);
+  EXPECT_NEAR(spread.bearing_std_rad, 0.06 / 2.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace cuefusion

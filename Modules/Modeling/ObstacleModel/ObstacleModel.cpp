@@ -288,13 +288,10 @@ int ObstacleModel::mergeTracks() {
       const Track& far = other_farther ? tracks_[other] : tracks_[keep];
       const Track& near = other_farther ? tracks_[keep] : tracks_[other];
       const Eigen::Vector2d near_position = near.filter.position();
-      const double near_distance = std::max(near_position.norm(), 0.05);
-      const double half_width = std::atan2(params.obstacle_radius_m, near_distance);
-      const Eigen::Vector2d across(-near_position.y() / near_distance,
-                                   near_position.x() / near_distance);
+      const double half_width =
+          std::atan2(params.obstacle_radius_m, std::max(near_position.norm(), 0.05));
       const double near_bearing_std =
-          std::sqrt(std::max(0.0, across.dot(near.filter.positionCovariance() * across))) /
-          near_distance;
+          polarStd(near_position, near.filter.positionCovariance()).bearing_std_rad;
       const double bearing_difference =
           std::abs(normalizeAngle(std::atan2(a.y(), a.x()) - std::atan2(b.y(), b.x())));
       const bool occluded = (far.schemes & scheme_us) == 0U &&
@@ -455,8 +452,9 @@ void ObstacleModel::update(TrackedObstacles& out) {
     o.last_seen_s = track.last_seen_s;
     o.updates = track.updates;
     o.schemes = track.schemes;
-    const Eigen::Vector2d radial = o.position_m.normalized();
-    o.distance_std_m = std::sqrt(radial.dot(o.position_covariance * radial));
+    const PolarStd spread = polarStd(o.position_m, o.position_covariance);
+    o.distance_std_m = spread.distance_std_m;
+    o.bearing_std_rad = spread.bearing_std_rad;
     o.temporally_corrected = track.corrected;
     o.confirmed = track.updates >= params.confirmed_updates;
     out.obstacles.push_back(o);

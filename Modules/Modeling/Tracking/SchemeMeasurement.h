@@ -38,4 +38,12 @@ struct FusedMeasurement {
 /// bearing, tangential std across it (the Gaussian of the paper's Figure 3(a)).
 Eigen::Matrix2d polarCovariance(double bearing_rad, double radial_std_m, double tangential_std_m);
 
+/// The inverse view: a position estimate's std along its bearing (distance) and across it,
+/// as an angle (bearing; the distance is floored at 5 cm).
+struct PolarStd {
+  double distance_std_m = 0.0;
+  double bearing_std_rad = 0.0;
+};
+PolarStd polarStd(const Eigen::Vector2d& position_m, const Eigen::Matrix2d& covariance);
+
 }  // namespace cuefusion
