@@ -59,6 +59,17 @@ std::optional<std::pair<double, double>> extent(const Eigen::Vector2d& centre, d
 
 }  // namespace
 
+namespace {
+
+/// The walk-limit ellipse's norm of a planar velocity direction: a unit direction d can be
+/// walked at 1 / walkEllipseNorm(d) m/s (without turning).
+double walkEllipseNorm(const Eigen::Vector2d& d, const PotentialFieldParameters& p) {
+  const double ax = d.x() >= 0.0 ? p.max_forward_mps : p.max_backward_mps;
+  return std::sqrt(std::pow(d.x() / ax, 2) + std::pow(d.y() / p.max_sideways_mps, 2));
+}
+
+}  // namespace
+
 double timeToContact(const PredictedObstacle& o, const Eigen::Vector2d& velocity) {
   constexpr double kNever = std::numeric_limits<double>::infinity();
   const Eigen::Vector2d w = o.velocity_mps - velocity;  // the obstacle's motion relative to us
@@ -146,9 +157,7 @@ Eigen::Vector2d PotentialFieldNavigator::filterVelocity(const PotentialFieldPara
   const int directions = std::max(4, p.vo_directions);
   for (int k = 0; k < directions; ++k) {
     const Eigen::Vector2d d = unit(2.0 * kPi * k / directions);
-    const double ax = d.x() >= 0.0 ? p.max_forward_mps : p.max_backward_mps;
-    const double reach =
-        left / std::sqrt(std::pow(d.x() / ax, 2) + std::pow(d.y() / p.max_sideways_mps, 2));
+    const double reach = left / walkEllipseNorm(d, p);
     for (double share : {1.0 / 3.0, 2.0 / 3.0, 1.0}) samples.push_back(d * (reach * share));
   }
   Eigen::Vector2d best = wanted;
@@ -397,12 +406,7 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
   const Eigen::Vector2d attraction_direction = unit(target_angle + offset);
   Eigen::Vector2d force = attraction * attraction_direction;
   // The robot's velocity if it followed the attraction (for predicted repulsion).
-  const double attraction_reach =
-      1.0 / std::sqrt(std::pow(attraction_direction.x() / (attraction_direction.x() >= 0.0
-                                                               ? p.max_forward_mps
-                                                               : p.max_backward_mps),
-                               2) +
-                      std::pow(attraction_direction.y() / p.max_sideways_mps, 2));
+  const double attraction_reach = 1.0 / walkEllipseNorm(attraction_direction, p);
   const Eigen::Vector2d attraction_velocity =
       attraction_direction * (attraction_reach * attraction * speed);
   for (const auto& d : discs_) {
@@ -445,9 +449,7 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
   const double max_turn = p.max_turn_share * p.max_turn_radps;
   const double omega = std::clamp(p.turn_gain * heading_error, -max_turn, max_turn);
   const double rotation_share = std::pow(omega / p.max_turn_radps, 2);
-  const double ax = result.direction.x() >= 0.0 ? p.max_forward_mps : p.max_backward_mps;
-  const double along = 1.0 / std::sqrt(std::pow(result.direction.x() / ax, 2) +
-                                       std::pow(result.direction.y() / p.max_sideways_mps, 2));
+  const double along = 1.0 / walkEllipseNorm(result.direction, p);
   const double magnitude =
       along * std::sqrt(std::max(0.0, 1.0 - rotation_share)) * std::min(1.0, force.norm()) * speed;
   Eigen::Vector2d v = result.direction * magnitude;
