@@ -2,9 +2,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
+#include "Modules/Perception/Features/FernClassifier.h"
 #include "Modules/Perception/VisionLearning/VisionBootstrap.h"
 
 namespace cuefusion::app {
@@ -22,6 +24,7 @@ nlohmann::json toJson(const vision::TunedCandidate& c) {
     j["mser_min_area"] = c.mser_min_area;
   }
   if (c.method != "fern") j["known_place_votes"] = c.known_places;
+  if (c.method == "fern") j["training_views"] = c.fern_views;
   return j;
 }
 
@@ -42,6 +45,10 @@ int runLearnVision(const std::vector<std::string>& argv) {
               "both")
       .option("mser-regions", "D:A[,D:A...]",
               "MSER-SIFT's MSER delta:smallest area (pixels) candidates", "5:60,4:30,3:30")
+      .option("fern-views", "N[,N...]",
+              "FERN's random affine views per training keypoint; with several, validation "
+              "chooses",
+              std::to_string(features::FernParameters{}.training_views))
       .flag("no-fern", "skip the FERN baseline");
   if (!args.parse(argv)) return 0;
   if (args.get("scenario") != "training")
@@ -68,6 +75,19 @@ int runLearnVision(const std::vector<std::string>& argv) {
     if (options.mser_delta_min_area.empty())
       throw UsageError("learn vision: --mser-regions is empty");
   }
+  options.fern_views.clear();
+  {
+    std::istringstream list(args.get("fern-views"));
+    std::string item;
+    while (std::getline(list, item, ',')) {
+      int views = 0;
+      std::istringstream one(item);
+      if (!(one >> views) || views < 0 || !one.eof())
+        throw UsageError("learn vision: --fern-views: '" + item + "' is not a count >= 0");
+      options.fern_views.push_back(views);
+    }
+    if (options.fern_views.empty()) throw UsageError("learn vision: --fern-views is empty");
+  }
   const std::string known = args.get("known-place-votes");
   if (known == "no")
     options.known_place_votes = {false};
@@ -92,7 +112,12 @@ int runLearnVision(const std::vector<std::string>& argv) {
                      {"mser_sift", toJson(r.mser_sift)},
                      {"mser_sift_candidates", candidates},
                      {"sift", toJson(r.sift)}};
-    if (options.train_fern) j["fern"] = toJson(r.fern);
+    if (options.train_fern) {
+      nlohmann::json ferns = nlohmann::json::array();
+      for (const auto& c : r.fern_candidates) ferns.push_back(toJson(c));
+      j["fern"] = toJson(r.fern);
+      j["fern_candidates"] = ferns;
+    }
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -115,8 +140,13 @@ int runLearnVision(const std::vector<std::string>& argv) {
             << 100.0 * r.sift.validation.tpRate() << " %, TN " << 100.0 * r.sift.validation.tnRate()
             << " %\n";
   if (options.train_fern)
-    std::cout << "  FERN threshold " << r.fern.threshold << ": TP "
-              << 100.0 * r.fern.validation.tpRate() << " %, TN "
+    for (const auto& c : r.fern_candidates)
+      std::cout << "    FERN " << c.fern_views << " views, threshold " << c.threshold << ": TP "
+                << 100.0 * c.validation.tpRate() << " %, TN " << 100.0 * c.validation.tnRate()
+                << " %\n";
+  if (options.train_fern)
+    std::cout << "  FERN chosen: " << r.fern.fern_views << " views, threshold " << r.fern.threshold
+              << ": TP " << 100.0 * r.fern.validation.tpRate() << " %, TN "
               << 100.0 * r.fern.validation.tnRate() << " %\n";
   return 0;
 }

@@ -490,7 +490,14 @@ sift:
   validation_tn_rate: 0.97999999999999998
   database_size: 9312
 fern:
+  training_views: 5000
   decision_log_odds: 22.100000000000001
   threshold: 2
-  validation_tp_rate: 0.85999999999999999
+  validation_tp_rate: 0.88
   validation_tn_rate: 0.80000000000000004
+fern_candidates:
+  - training_views: 5000
+    decision_log_odds: 22.100000000000001
+    threshold: 2
+    validation_tp_rate: 0.88
+    validation_tn_rate: 0.80000000000000004

@@ -26,7 +26,9 @@ struct FernParameters {
   int max_keypoints = 200;  ///< strongest FAST corners per image
   int fast_threshold = 20;
   double smoothing_sigma_px = 1.5;  ///< tests compare pixels of the smoothed image
-  int training_views = 1000;        ///< random affine views per training keypoint (+ identity)
+  /// Random affine views per training keypoint (+ identity): 5000 as in the authors' reference
+  /// implementation (OpenCV 2.x legacy FernClassifier, DEFAULT_VIEWS).
+  int training_views = 5000;
   double max_rotation_rad = 0.35;   ///< views rotate by up to this (robots stand upright)
   double min_scale = 0.6;
   double max_scale = 1.6;

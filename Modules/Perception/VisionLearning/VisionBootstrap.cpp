@@ -42,7 +42,7 @@ std::string describe(const TunedCandidate& c) {
       << " vote_tolerance=" << c.rule.vote_tolerance
       << " max_distance_disagreement=" << c.rule.max_distance_disagreement;
   else
-    s << " decision_log_odds=" << c.decision_log_odds;
+    s << " views=" << c.fern_views << " decision_log_odds=" << c.decision_log_odds;
   s << " threshold=" << c.threshold << ": TP " << percent(c.validation.tpRate()) << ", TN "
     << percent(c.validation.tnRate());
   if (c.database_size) s << " (" << c.database_size << " descriptors)";
@@ -58,6 +58,7 @@ void writeCandidate(YAML::Emitter& out, const TunedCandidate& c) {
     out << YAML::Key << "mser_min_area" << YAML::Value << c.mser_min_area;
   }
   if (c.method == "fern") {
+    out << YAML::Key << "training_views" << YAML::Value << c.fern_views;
     out << YAML::Key << "decision_log_odds" << YAML::Value << c.decision_log_odds;
   } else {
     out << YAML::Key << "known_place_votes" << YAML::Value << c.known_places;
@@ -96,11 +97,7 @@ DatasetSpec validationSpec(std::uint64_t seed) {
 
 DatasetSpec testSpec(std::uint64_t seed) { return protocolSpec("test", 150, seed, 3, false); }
 
-features::FernParameters bootstrapFernParameters() {
-  features::FernParameters p;
-  p.training_views = 150;
-  return p;
-}
+features::FernParameters bootstrapFernParameters() { return {}; }
 
 features::DogSiftParameters cappedDogParameters() {
   features::DogSiftParameters p;
@@ -223,18 +220,32 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
     result.files.push_back("dog_sift_database.bin");
   }
 
-  // FERN baseline: trained once; its decision log-odds and threshold are tuned on the
-  // validation set from one pass (both are stored in the model).
+  // FERN baseline: trained once per view count; its decision log-odds and threshold are tuned
+  // on the validation set from one pass (both are stored in the model).
   if (o.train_fern) {
-    auto ferns = std::make_unique<FernRecognizer>(o.fern);
-    ferns->train(train_images);
-    const FernTuning tuned =
-        tuneFern(*ferns, validation, o.max_threshold, progressOf(o, "fern validation"));
-    result.fern = {
-        "fern", "", 0.0, tuned.threshold, tuned.validation, 0, {}, tuned.decision_log_odds,
-        false,  0,  0};
-    say(o, describe(result.fern));
-    ferns->save((learned_dir / "fern_model.bin").string());
+    double best_fern = -1.0;
+    std::unique_ptr<FernRecognizer> chosen;
+    for (const int views : o.fern_views) {
+      features::FernParameters parameters = o.fern;
+      parameters.training_views = views;
+      auto ferns = std::make_unique<FernRecognizer>(parameters);
+      ferns->train(train_images);
+      const FernTuning tuned =
+          tuneFern(*ferns, validation, o.max_threshold, progressOf(o, "fern validation"));
+      TunedCandidate c{
+          "fern", "", 0.0, tuned.threshold, tuned.validation, 0, {}, tuned.decision_log_odds,
+          false,  0,  0};
+      c.fern_views = views;
+      say(o, describe(c));
+      result.fern_candidates.push_back(c);
+      if (c.validation.accuracy() > best_fern + 1e-12) {
+        best_fern = c.validation.accuracy();
+        result.fern = c;
+        chosen = std::move(ferns);
+      }
+    }
+    if (!chosen) throw Error("learn vision: no FERN view count to try");
+    chosen->save((learned_dir / "fern_model.bin").string());
     result.files.push_back("fern_model.bin");
   }
 
@@ -255,6 +266,9 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
   if (o.train_fern) {
     out << YAML::Key << "fern" << YAML::Value;
     writeCandidate(out, result.fern);
+    out << YAML::Key << "fern_candidates" << YAML::Value << YAML::BeginSeq;
+    for (const TunedCandidate& c : result.fern_candidates) writeCandidate(out, c);
+    out << YAML::EndSeq;
   }
   out << YAML::EndMap;
   {

@@ -44,8 +44,12 @@ struct BootstrapOptions {
   bool train_fern = true;
   ColorTableLearningParameters color;
   features::DatabaseTrainingParameters database;
-  /// FERN with 150 random views per training keypoint (learn vision stays within minutes).
+  /// FERN's parameters apart from its random affine views per training keypoint.
   features::FernParameters fern = bootstrapFernParameters();
+  /// FERN's views per training keypoint (training cost grows with them): the reference
+  /// implementation's count by default; with several, the validation set chooses, the fewer
+  /// views on a tie (`--fern-views` for sensitivity sweeps).
+  std::vector<int> fern_views{features::FernParameters{}.training_views};
   /// DoG-SIFT baseline: the strongest 200 keypoints per image keep its database under 2 MB.
   features::DogSiftParameters dog = cappedDogParameters();
   std::function<void(const std::string&)> log;  ///< progress lines (may be empty)
@@ -64,6 +68,7 @@ struct TunedCandidate {
   bool known_places = false;     ///< mser_sift, sift: votes from the known places too
   int mser_delta = 0;            ///< mser_sift: MSER delta and smallest region (pixels)
   int mser_min_area = 0;
+  int fern_views = 0;  ///< fern: random affine views per training keypoint
 };
 
 /// Everything the bootstrap chose and wrote.
@@ -71,7 +76,8 @@ struct BootstrapResult {
   std::vector<TunedCandidate> mser_candidates;  ///< every option/K tried
   TunedCandidate mser_sift;                     ///< the chosen one
   TunedCandidate sift;
-  TunedCandidate fern;
+  std::vector<TunedCandidate> fern_candidates;  ///< every view count tried
+  TunedCandidate fern;                          ///< the chosen one
   int color_cells = 0;
   double color_pixel_accuracy = 0.0;  ///< validation pixels labelled as their mask says
   std::vector<std::string> files;     ///< written, relative to the learned directory

@@ -62,6 +62,12 @@ features::MserParameters learnedMserRegions(const std::filesystem::path& learned
   return p.mser;
 }
 
+features::FernParameters learnedFernParameters(const std::filesystem::path& learned_dir) {
+  const auto file = learned_dir / "fern_model.bin";
+  if (!std::filesystem::exists(file)) return bootstrapFernParameters();
+  return features::FernClassifier::load(file).parameters();
+}
+
 ExperimentRun::ExperimentRun(std::uint64_t seed, std::filesystem::path learned_dir,
                              std::function<void(const std::string&)> log)
     : seed_(seed), learned_dir_(std::move(learned_dir)), log_(std::move(log)) {}
@@ -140,7 +146,7 @@ Stat ExperimentRun::trainingTime(Method method, int images) {
       r = std::make_unique<SiftRecognizer>(cappedDogParameters(),
                                            features::DatabaseTrainingParameters{});
     else
-      r = std::make_unique<FernRecognizer>(bootstrapFernParameters());
+      r = std::make_unique<FernRecognizer>(learnedFernParameters(learned_dir_));
     const auto start = std::chrono::steady_clock::now();
     r->train(one);
     const auto stop = std::chrono::steady_clock::now();

@@ -63,6 +63,10 @@ bool learnedKnownPlaces(const std::filesystem::path& learned_dir);
 /// or the defaults when there is no database.
 features::MserParameters learnedMserRegions(const std::filesystem::path& learned_dir);
 
+/// The FERN configuration of the learned model (its training views included), or
+/// bootstrapFernParameters() when there is no model.
+features::FernParameters learnedFernParameters(const std::filesystem::path& learned_dir);
+
 /// Draws accuracy against threshold (two curves: TP and TN rates, %) as a PNG.
 void plotThresholdCurve(const std::vector<Confusion>& by_threshold, int chosen,
                         const std::filesystem::path& png);
