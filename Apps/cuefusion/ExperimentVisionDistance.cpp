@@ -1,8 +1,11 @@
-// cuefusion experiment vm-distance: how well MSERSIFTDetector (scheme VM) localises the robots
-// of rendered images whose truth is known (distance and bearing of every visible robot).
+// cuefusion experiment vm-distance / vc-distance: how well MSERSIFTDetector (scheme VM) or
+// ColorMap (scheme VC) localises the robots of rendered images whose truth is known (distance
+// and bearing of every visible robot).
+#include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +13,8 @@
 #include "Apps/Common/Command.h"
 #include "Framework/Math/CameraGeometry.h"
 #include "Framework/Math/Pose2DMath.h"
+#include "Modules/Perception/Color/ColorTable.h"
+#include "Modules/Perception/ColorMap/ColorMap.h"
 #include "Modules/Perception/Features/DescriptorDatabase.h"
 #include "Modules/Perception/MSERSIFTDetector/MSERSIFTDetector.h"
 #include "Modules/Perception/VisionLearning/VisionBootstrap.h"
@@ -31,6 +36,7 @@ double quantile(std::vector<double> v, double q) {
 
 nlohmann::json summary(const std::vector<double>& e, double scale) {
   std::vector<double> a;
+  a.reserve(e.size());
   for (double x : e) a.push_back(std::abs(x));
   const vision::Stat s = vision::statOf(e);
   const vision::Stat m = vision::statOf(a);
@@ -44,22 +50,32 @@ nlohmann::json summary(const std::vector<double>& e, double scale) {
           {"max_abs", quantile(a, 1.0) * scale}};
 }
 
-int runVmDistance(const std::vector<std::string>& argv) {
-  Arguments args("experiment vm-distance",
-                 "Scheme VM's localisation against the truth: MSERSIFTDetector (learned database\n"
+/// One scheme's detector over rendered samples: fills the percept's obstacles of one image.
+using DetectFn = std::function<std::vector<ImageObstacle>(const vision::VisionSample&)>;
+
+int runDistance(const std::string& scheme, const std::vector<std::string>& argv) {
+  const std::string name = "experiment " + scheme + "-distance";
+  const bool vm = scheme == "vm";
+  Arguments args(
+      name, vm ? "Scheme VM's localisation against the truth: MSERSIFTDetector (learned database\n"
                  "from Config/Learned) on the rendered images with obstacles of the validation or\n"
                  "test set; every detection is matched to the visible robot nearest in bearing\n"
                  "(gate 0.12 rad + the robot's half-width) and its distance and bearing errors\n"
-                 "(to the robot's centre) are summarised.");
+                 "(to the robot's centre) are summarised."
+               : "Scheme VC's localisation against the truth: ColorMap "
+                 "(CONFIG/Default/ColorMap.yaml, the\n"
+                 "learned colour map) on the rendered images with obstacles of the validation or\n"
+                 "test set, matched and summarised as vm-distance does.");
   args.standard()
       .option("seed", "N", "seed of the image set (as learn vision / the experiments)", "1")
       .option("set", "NAME", "validation (50 images) or test (150 images)", "test")
-      .flag("verbose", "one line per detection")
-      .option("database", "FILE",
-              "MSER-SIFT database (default: CONFIG/Learned/mser_sift_database.bin)");
+      .flag("verbose", "one line per detection");
+  if (vm)
+    args.option("database", "FILE",
+                "MSER-SIFT database (default: CONFIG/Learned/mser_sift_database.bin)");
   if (!args.parse(argv)) return 0;
   const int seed = args.getInt("seed");
-  if (seed < 0) throw UsageError("experiment vm-distance: --seed must be >= 0");
+  if (seed < 0) throw UsageError(name + ": --seed must be >= 0");
   const std::string set = args.get("set");
   vision::DatasetSpec spec;
   if (set == "test")
@@ -67,40 +83,66 @@ int runVmDistance(const std::vector<std::string>& argv) {
   else if (set == "validation")
     spec = vision::validationSpec(static_cast<std::uint64_t>(seed));
   else
-    throw UsageError("experiment vm-distance: --set must be validation or test");
+    throw UsageError(name + ": --set must be validation or test");
   spec.without_obstacles = 0;
   spec.masks = false;
   const auto samples = vision::renderDataset(spec);
 
   const std::filesystem::path learned = std::filesystem::path(args.get("config")) / "Learned";
-  std::filesystem::path db_file = learned / "mser_sift_database.bin";
-  if (args.has("database")) db_file = args.get("database");
-  auto database = features::DescriptorDatabase::load(db_file);
-  const features::BoxCalibration calibration = database.calibration;
-  MSERSIFTDetector detector;
-  detector.setDatabase(std::move(database), db_file.string());
-  Errors errors;
-  int detections = 0, unmatched = 0, duplicates = 0, targets = 0, targets_found = 0;
   const bool verbose = args.has("verbose");
-  if (verbose)
-    std::printf("box calibration (%d pairs): height x%.3f width x%.3f centre %+.3f bottom %+.3f\n",
-                calibration.samples, calibration.height_ratio, calibration.width_ratio,
-                calibration.center_x_offset, calibration.bottom_offset);
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const vision::VisionSample& s = samples[i];
-    CameraImage image;
+  CameraImage image;
+  CameraMatrix camera;
+  MSERSIFTDetector vm_detector;
+  ColorMap vc_detector;
+  DetectFn detect;
+  auto bindView = [&](const vision::VisionSample& s) {
     image.bgr = s.bgr;
-    CameraMatrix camera;
     camera.camera_to_robot =
         cameraToRobot(s.view.kinematics, s.view.head_yaw_rad, s.view.head_pitch_rad);
     camera.valid = true;
-    detector.image.bind(image);
-    detector.info.bind(s.view.info);
-    detector.camera.bind(camera);
-    FeatureObstaclePercept percept;
-    detector.update(percept);
+  };
+  if (vm) {
+    std::filesystem::path db_file = learned / "mser_sift_database.bin";
+    if (args.has("database")) db_file = args.get("database");
+    auto database = features::DescriptorDatabase::load(db_file);
+    const features::BoxCalibration calibration = database.calibration;
+    vm_detector.setDatabase(std::move(database), db_file.string());
+    if (verbose)
+      std::printf(
+          "box calibration (%d pairs): height x%.3f width x%.3f centre %+.3f bottom %+.3f\n",
+          calibration.samples, calibration.height_ratio, calibration.width_ratio,
+          calibration.center_x_offset, calibration.bottom_offset);
+    detect = [&](const vision::VisionSample& s) {
+      bindView(s);
+      vm_detector.image.bind(image);
+      vm_detector.info.bind(s.view.info);
+      vm_detector.camera.bind(camera);
+      FeatureObstaclePercept percept;
+      vm_detector.update(percept);
+      return percept.obstacles;
+    };
+  } else {
+    const std::filesystem::path yaml =
+        std::filesystem::path(args.get("config")) / "Default" / "ColorMap.yaml";
+    if (std::filesystem::exists(yaml)) vc_detector.loadParameters(YAML::LoadFile(yaml), yaml);
+    vc_detector.setTable(ColorTable::load(learned / vc_detector.parameters().table_file));
+    detect = [&](const vision::VisionSample& s) {
+      bindView(s);
+      vc_detector.image.bind(image);
+      vc_detector.camera_info.bind(s.view.info);
+      vc_detector.camera_matrix.bind(camera);
+      ColorObstaclePercept percept;
+      vc_detector.update(percept);
+      return percept.obstacles;
+    };
+  }
+  Errors errors;
+  int detections = 0, unmatched = 0, duplicates = 0, targets = 0, targets_found = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const vision::VisionSample& s = samples[i];
+    const std::vector<ImageObstacle> obstacles = detect(s);
     std::vector<bool> found(s.robots.size(), false);
-    for (const ImageObstacle& d : percept.obstacles) {
+    for (const ImageObstacle& d : obstacles) {
       ++detections;
       int best = -1;
       double best_difference = 1e9;
@@ -128,13 +170,19 @@ int runVmDistance(const std::vector<std::string>& argv) {
       const GroundTruthObstacle& o = s.robots[static_cast<std::size_t>(best)];
       errors.distance.push_back(d.distance_m - o.distance_m);
       errors.bearing.push_back(normalizeAngle(d.bearing_rad - o.bearing_rad));
-      if (verbose)
+      if (verbose) {
+        // The ground distance of the box's bottom row, to compare with the scheme's estimate.
+        const auto feet = imageToPlane(
+            cameraToRobot(s.view.kinematics, s.view.head_yaw_rad, s.view.head_pitch_rad),
+            s.view.info, {d.x_px + 0.5 * d.width_px, d.y_px + d.height_px}, 0.0);
         std::printf(
             "image %3zu box %d,%d %dx%d truth box %d,%d %dx%d vis %.2f: d %.2f true %.2f (%+.2f) "
-            "b %+.3f true %+.3f score %.0f\n",
+            "feet %.2f b %+.3f true %+.3f score %.0f\n",
             i, d.x_px, d.y_px, d.width_px, d.height_px, o.box_x_px, o.box_y_px, o.box_width_px,
             o.box_height_px, o.visible_fraction, d.distance_m, o.distance_m,
-            d.distance_m - o.distance_m, d.bearing_rad, o.bearing_rad, d.score);
+            d.distance_m - o.distance_m, feet ? feet->head<2>().norm() : -1.0, d.bearing_rad,
+            o.bearing_rad, d.score);
+      }
     }
     for (std::size_t t = 0; t < s.robots.size(); ++t) {
       const GroundTruthObstacle& o = s.robots[t];
@@ -145,29 +193,36 @@ int runVmDistance(const std::vector<std::string>& argv) {
       targets_found += found[t] ? 1 : 0;
     }
   }
-  const nlohmann::json j{{"experiment", "vm-distance"},
-                         {"set", set},
-                         {"seed", seed},
-                         {"images", samples.size()},
-                         {"detections", detections},
-                         {"unmatched", unmatched},
-                         {"duplicates", duplicates},
-                         {"targets", targets},
-                         {"targets_found", targets_found},
-                         {"implausible_groups", detector.counters().implausible},
-                         {"distance_cm", summary(errors.distance, 100.0)},
-                         {"bearing_deg", summary(errors.bearing, 180.0 / 3.14159265358979)}};
+  nlohmann::json j{{"experiment", scheme + "-distance"},
+                   {"set", set},
+                   {"seed", seed},
+                   {"images", samples.size()},
+                   {"detections", detections},
+                   {"unmatched", unmatched},
+                   {"duplicates", duplicates},
+                   {"targets", targets},
+                   {"targets_found", targets_found},
+                   {"distance_cm", summary(errors.distance, 100.0)},
+                   {"bearing_deg", summary(errors.bearing, 180.0 / 3.14159265358979)}};
+  if (vm)
+    j["implausible_groups"] = vm_detector.counters().implausible;
+  else
+    j["implausible_robots"] = vc_detector.implausibleRobots();
   if (args.has("json")) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::printf(
-      "VM on %zu %s images with obstacles (seed %d): %d detections, %d matched, %d with no "
+      "%s on %zu %s images with obstacles (seed %d): %d detections, %d matched, %d with no "
       "robot in bearing, %d second detections of a robot; %d of %d targets found\n",
-      samples.size(), set.c_str(), seed, detections, static_cast<int>(errors.distance.size()),
-      unmatched, duplicates, targets_found, targets);
-  std::printf("  obstacle groups not located as implausible: %ld\n",
-              detector.counters().implausible);
+      vm ? "VM" : "VC", samples.size(), set.c_str(), seed, detections,
+      static_cast<int>(errors.distance.size()), unmatched, duplicates, targets_found, targets);
+  if (vm)
+    std::printf("  obstacle groups not located as implausible: %ld\n",
+                vm_detector.counters().implausible);
+  else
+    std::printf("  robot candidates dropped as implausible: %ld\n",
+                vc_detector.implausibleRobots());
   for (const char* key : {"distance_cm", "bearing_deg"}) {
     const auto& q = j[key];
     std::printf(
@@ -179,9 +234,15 @@ int runVmDistance(const std::vector<std::string>& argv) {
   return 0;
 }
 
+int runVmDistance(const std::vector<std::string>& argv) { return runDistance("vm", argv); }
+int runVcDistance(const std::vector<std::string>& argv) { return runDistance("vc", argv); }
+
 }  // namespace
 }  // namespace cuefusion::app
 
 CUEFUSION_COMMAND(ExperimentVmDistance, "experiment vm-distance",
                   "scheme VM's distance and bearing errors on rendered images with known truth",
                   cuefusion::app::runVmDistance)
+CUEFUSION_COMMAND(ExperimentVcDistance, "experiment vc-distance",
+                  "scheme VC's distance and bearing errors on rendered images with known truth",
+                  cuefusion::app::runVcDistance)

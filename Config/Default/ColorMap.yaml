@@ -11,3 +11,5 @@ detector:
   robot_height_m: 0.58
   robot_width_m: 0.3
   border_margin_px: 1
+  max_distance_disagreement: 2.0  # height vs feet distance, or visible part vs whole robot
+  max_width_m: 1.0                # wider at its distance: not one robot

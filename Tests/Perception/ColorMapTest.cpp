@@ -212,6 +212,55 @@ TEST(RobotColorDetector, ClippedRobotsTakeTheirDistanceFromTheVisibleEnd) {
   EXPECT_NEAR(robots[0].distance_m, 1.8, 0.03);
 }
 
+TEST(RobotColorDetector, BoxesThatDoNotFitOneRobotAreDroppedAndCounted) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.1);
+  // White clutter (a wall, a line) joined to the robot's body makes its box 1.6 m wide at 2 m.
+  ColorSegmentation seg = syntheticRobot(t, info, 2.0, 0.0);
+  const cv::Rect body = cv::boundingRect(seg.labels == int(ColorClass::robot_white));
+  cv::rectangle(seg.labels,
+                cv::Rect(body.x - 2 * body.width, body.y + body.height / 2, 5 * body.width, 8),
+                cv::Scalar(int(ColorClass::robot_white)), cv::FILLED);
+  seg.regions.clear();
+  segmentLabels({}, seg);
+  long implausible = 0;
+  EXPECT_TRUE(detectColorRobots({}, seg, t, info, &implausible).empty());
+  EXPECT_EQ(implausible, 1);
+  RobotColorDetectorParameters off;
+  off.max_width_m = 0.0;
+  EXPECT_EQ(detectColorRobots(off, seg, t, info).size(), 1u);  // the width check dropped it
+}
+
+TEST(RobotColorDetector, AHeadCutOffRobotWithoutItsLegsIsNoRobotFarAway) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  // A robot's upper body fills the image from the top edge to 12 rows below the
+  // horizon, its legs hidden: the box's bottom is not the feet, and its ground distance would
+  // put the robot about 20 m away, farther than the visible part allows.
+  const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.1);
+  const auto horizon = projectToImage(t, info, {1000.0, 0.0, 0.0});
+  ASSERT_TRUE(horizon.has_value());
+  const int cut = static_cast<int>(horizon->y()) + 12;
+  ASSERT_GT(cut, 60) << "horizon row " << horizon->y();
+  ColorSegmentation seg;
+  seg.labels = cv::Mat(480, 640, CV_8U, cv::Scalar(int(ColorClass::field_green)));
+  cv::rectangle(seg.labels, cv::Rect(290, 0, 60, cut), cv::Scalar(int(ColorClass::robot_white)),
+                cv::FILLED);
+  cv::rectangle(seg.labels, cv::Rect(300, 10, 40, 25), cv::Scalar(int(ColorClass::robot_red)),
+                cv::FILLED);
+  segmentLabels({}, seg);
+  seg.valid = true;
+  RobotColorDetectorParameters height_check;  // the width check off: this test is not about it
+  height_check.max_width_m = 0.0;
+  RobotColorDetectorParameters off = height_check;
+  off.max_distance_disagreement = 0.0;
+  const auto unchecked = detectColorRobots(off, seg, t, info);
+  ASSERT_EQ(unchecked.size(), 1u);
+  EXPECT_GT(unchecked[0].distance_m, 10.0);  // what the check prevents
+  long implausible = 0;
+  EXPECT_TRUE(detectColorRobots(height_check, seg, t, info, &implausible).empty());
+  EXPECT_EQ(implausible, 1);
+}
+
 TEST(RobotColorDetector, ColouredPartsWithoutAWhiteBodyAreNoRobot) {
   const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
   const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.3);
@@ -275,25 +324,39 @@ TEST_F(ColorMapModuleTest, DegradedInputGivesAValidEmptyPerceptAndACounter) {
 }
 
 TEST_F(ColorMapModuleTest, SegmentsAndDetectsARobotOfKnownColours) {
-  // A white robot body with a red chest on green, in the learned colours.
+  // A white robot body with a red chest on green, in the learned colours, drawn where a
+  // 0.58 m tall robot 2.5 m ahead appears.
+  matrix.camera_to_robot = cameraToRobot(HeadKinematics{}, 0.0, 0.1);
+  const auto feet = projectToImage(matrix.camera_to_robot, info, {2.5, 0.0, 0.0});
+  const auto head = projectToImage(matrix.camera_to_robot, info, {2.5, 0.0, 0.58});
+  ASSERT_TRUE(feet && head);
+  const int top = static_cast<int>(std::lround(head->y()));
+  const int bottom = static_cast<int>(std::lround(feet->y()));
+  ASSERT_GT(top, 1);
+  ASSERT_LT(bottom, 478);
   image.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar(40, 140, 50));
-  cv::rectangle(image.bgr, cv::Rect(300, 150, 60, 180), cv::Scalar(230, 230, 230), cv::FILLED);
-  cv::rectangle(image.bgr, cv::Rect(310, 190, 40, 25), cv::Scalar(30, 30, 200), cv::FILLED);
+  cv::rectangle(image.bgr, cv::Rect(300, top, 60, bottom - top), cv::Scalar(230, 230, 230),
+                cv::FILLED);
+  cv::rectangle(image.bgr, cv::Rect(310, top + 40, 40, 25), cv::Scalar(30, 30, 200), cv::FILLED);
   run();
   ASSERT_TRUE(seg.valid);
-  EXPECT_EQ(seg.labels.at<std::uint8_t>(200, 320),
+  EXPECT_EQ(seg.labels.at<std::uint8_t>(top + 50, 320),
             static_cast<std::uint8_t>(ColorClass::robot_red));
   ASSERT_TRUE(percept.image_processed);
   ASSERT_EQ(percept.obstacles.size(), 1u);
   const ImageObstacle& o = percept.obstacles[0];
   EXPECT_EQ(o.x_px, 300);
-  EXPECT_EQ(o.y_px, 150);
+  EXPECT_EQ(o.y_px, top);
   EXPECT_EQ(o.width_px, 60);
-  EXPECT_EQ(o.height_px, 180);
+  EXPECT_EQ(o.height_px, bottom - top);
   EXPECT_EQ(o.score, 40 * 25);
-  const auto expected = distanceFromHeight(matrix.camera_to_robot, info, 329.5, 149.5, 329.5, 0.58);
-  ASSERT_TRUE(expected.has_value());
-  EXPECT_NEAR(o.distance_m, *expected, 1e-9);
+  // Both ends visible: the distance is the feet's on the ground (bottom edge of the last
+  // row), which the known height confirms.
+  const auto ground = imageToPlane(matrix.camera_to_robot, info, {329.5, bottom - 0.5}, 0.0);
+  ASSERT_TRUE(ground.has_value());
+  EXPECT_NEAR(o.distance_m, ground->head<2>().norm(), 1e-9);
+  EXPECT_NEAR(o.distance_m, 2.5, 0.04);
+  EXPECT_EQ(module.implausibleRobots(), 0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
 #include "Framework/Math/CameraGeometry.h"
 
@@ -33,12 +34,35 @@ int root(std::vector<int>& p, int i) {
   return i;
 }
 
+/// Whether a candidate's box fits one robot of the known size at its distance (see
+/// RobotColorDetectorParameters::max_distance_disagreement and max_width_m).
+bool plausibleRobot(const RobotColorDetectorParameters& parameters, const Box& robot,
+                    bool top_clipped, bool bottom_clipped, double distance_m,
+                    const std::optional<double>& from_height,
+                    const std::optional<double>& from_feet, const CameraInfo& info) {
+  const double factor = parameters.max_distance_disagreement;
+  if (factor > 0.0) {
+    if (!top_clipped && !bottom_clipped) {
+      if (!from_height || !from_feet) return false;
+      const double ratio = *from_height / *from_feet;
+      if (ratio > factor || ratio < 1.0 / factor) return false;
+    } else if (top_clipped != bottom_clipped) {
+      // The visible part taken as a whole robot is at least as far as the robot really is.
+      if (!from_height || *from_height * factor < distance_m) return false;
+    }
+  }
+  if (parameters.max_width_m > 0.0 && info.fx_px > 0.0 &&
+      robot.width() * distance_m / info.fx_px > parameters.max_width_m)
+    return false;
+  return true;
+}
+
 }  // namespace
 
 std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters& parameters,
                                              const ColorSegmentation& segmentation,
                                              const Eigen::Isometry3d& camera_to_robot,
-                                             const CameraInfo& info) {
+                                             const CameraInfo& info, long* implausible) {
   std::vector<ImageObstacle> robots;
   if (!segmentation.valid) return robots;
   std::vector<int> parts;
@@ -105,25 +129,39 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
     const bool top_clipped = robot.y0 <= parameters.border_margin_px;
     const bool bottom_clipped =
         robot.y1 >= segmentation.height_px - 1 - parameters.border_margin_px;
-    std::optional<double> distance;
-    if (!top_clipped && !bottom_clipped) {
-      // Pixel centres: the object spans from the top edge of its top row to the bottom
-      // edge of its bottom row.
-      distance = distanceFromHeight(camera_to_robot, info, u, robot.y0 - 0.5, robot.y1 + 0.5,
-                                    parameters.robot_height_m);
-    } else if (!bottom_clipped) {
-      // Head cut off: the feet stand on the ground plane.
+    // Every estimate the visible ends allow: from the box height (both ends visible), the
+    // feet on the ground (bottom visible), the top of the head at the robot's height (top
+    // visible), and from the visible part's height taken as a whole robot (an upper bound of
+    // the distance when an end is cut off).
+    const std::optional<double> from_height = distanceFromHeight(
+        camera_to_robot, info, u, robot.y0 - 0.5, robot.y1 + 0.5, parameters.robot_height_m);
+    std::optional<double> from_feet, from_head;
+    if (!bottom_clipped)
       if (auto feet = imageToPlane(camera_to_robot, info, {u, robot.y1 + 0.5}, 0.0))
-        distance = feet->head<2>().norm();
-    } else if (!top_clipped) {
-      // Feet cut off: the top of the head is at the robot's known height.
+        from_feet = feet->head<2>().norm();
+    if (!top_clipped)
       if (auto head =
               imageToPlane(camera_to_robot, info, {u, robot.y0 - 0.5}, parameters.robot_height_m))
-        distance = head->head<2>().norm();
+        from_head = head->head<2>().norm();
+    std::optional<double> distance;
+    if (!top_clipped && !bottom_clipped) {
+      // Both ends visible: the feet's ground distance is the sharper estimate (a box whose
+      // top took in white clutter above the head shortens the height estimate); the height
+      // estimate checks it (plausibleRobot).
+      distance = from_feet ? from_feet : from_height;
+    } else if (!bottom_clipped) {
+      distance = from_feet;  // head cut off: the feet stand on the ground plane
+    } else if (!top_clipped) {
+      distance = from_head;  // feet cut off: the top of the head is at the robot's height
     }
     if (!distance) {
       const double f = info.fx_px > 0 ? info.fx_px : 1.0;
       distance = f * parameters.robot_width_m / std::max(1, robot.width());
+    }
+    if (!plausibleRobot(parameters, robot, top_clipped, bottom_clipped, *distance, from_height,
+                        from_feet, info)) {
+      if (implausible) ++*implausible;
+      continue;
     }
     obstacle.distance_m = *distance;
     robots.push_back(obstacle);

@@ -23,6 +23,13 @@ struct RobotColorDetectorParameters {
   double robot_height_m = 0.58;
   double robot_width_m = 0.30;  ///< used when the box is clipped at the top or bottom
   int border_margin_px = 1;     ///< a box this close to the border counts as clipped
+  /// Geometric plausibility (as the known robot size allows): when the feet and the head are
+  /// both in the image, the distance from the box's height and the feet's ground distance
+  /// must agree within this factor; when one end is cut off, the visible part may not be
+  /// taller than a whole robot at the other end's distance by more than it. 0 switches the
+  /// check off.
+  double max_distance_disagreement = 2.0;
+  double max_width_m = 1.0;  ///< box width at its distance; wider is not one robot (0: off)
   template <class V>
   void visit(V& v) {
     v("min_part_pixels", min_part_pixels);
@@ -34,13 +41,17 @@ struct RobotColorDetectorParameters {
     v("robot_height_m", robot_height_m);
     v("robot_width_m", robot_width_m);
     v("border_margin_px", border_margin_px);
+    v("max_distance_disagreement", max_distance_disagreement);
+    v("max_width_m", max_width_m);
   }
 };
 
 /// Robots found in a segmentation (box, distance, bearing; score = coloured pixels).
+/// Candidates that fail the geometric plausibility check are dropped and, when `implausible`
+/// is given, counted there.
 std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters& parameters,
                                              const ColorSegmentation& segmentation,
                                              const Eigen::Isometry3d& camera_to_robot,
-                                             const CameraInfo& info);
+                                             const CameraInfo& info, long* implausible = nullptr);
 
 }  // namespace cuefusion

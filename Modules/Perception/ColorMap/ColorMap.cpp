@@ -39,7 +39,8 @@ void ColorMap::update(ColorObstaclePercept& out) {
     return;
   }
   out.obstacles =
-      detectColorRobots(params.detector, work_, camera_matrix->camera_to_robot, *camera_info);
+      detectColorRobots(params.detector, work_, camera_matrix->camera_to_robot, *camera_info,
+                        &implausible_robots_);
   out.image_processed = true;
 }
 

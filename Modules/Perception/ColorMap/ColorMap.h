@@ -47,6 +47,8 @@ class ColorMap : public Module<ColorMapParameters> {
   [[nodiscard]] long badImages() const { return bad_images_; }
   /// Frames whose camera matrix was invalid (no distances) since start-up.
   [[nodiscard]] long invalidCameraMatrices() const { return invalid_matrices_; }
+  /// Robot candidates dropped because their box does not fit one robot at its distance.
+  [[nodiscard]] long implausibleRobots() const { return implausible_robots_; }
 
  private:
   void segment();
@@ -55,6 +57,7 @@ class ColorMap : public Module<ColorMapParameters> {
   bool fresh_ = false;  ///< work_ holds this cycle's segmentation
   long bad_images_ = 0;
   long invalid_matrices_ = 0;
+  long implausible_robots_ = 0;
 };
 
 }  // namespace cuefusion
