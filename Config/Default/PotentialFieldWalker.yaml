@@ -43,3 +43,5 @@ vo_urgent_s: 1.5  # contact predicted sooner: no turning, all of the ellipse for
 boundary_half_x_m: 5.2  # carpet edges (field frame half sizes, 10.4 x 7.4 m) are obstacles too; 0: none
 boundary_half_y_m: 3.7
 boundary_influence_m: 1.0  # an edge nearer than this is a still obstacle just beyond it
+vo_velocity_sigmas: 2.0  # the velocity filter's contact distance grows by this many velocity std per second predicted
+vo_max_growth_mps: 0.2  # at most this (a walking robot's top speed)

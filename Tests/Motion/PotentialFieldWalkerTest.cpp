@@ -15,6 +15,7 @@ struct WorldObstacle {
   int id;
   Eigen::Vector2d position;
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  double velocity_sigma = 0.0;  ///< std the track reports for its velocity (per axis)
 };
 
 /// The walker bound to inputs the test owns.
@@ -36,12 +37,13 @@ struct Harness {
   }
   void target(double x, double y) { motion.target_field.translation_m = {x, y}; }
   void obstacle(int id, double x, double y, double sigma = 0.0,
-                const Eigen::Vector2d& v = Eigen::Vector2d(0, 0)) {
+                const Eigen::Vector2d& v = Eigen::Vector2d(0, 0), double velocity_sigma = 0.0) {
     TrackedObstacle o;
     o.id = id;
     o.position_m = {x, y};
     o.velocity_mps = v;
     o.position_covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
+    o.velocity_covariance = Eigen::Matrix2d::Identity() * velocity_sigma * velocity_sigma;
     o.updates = 10;
     tracked.obstacles.push_back(o);
   }
@@ -74,7 +76,7 @@ LoopResult simulate(Harness& h, std::vector<WorldObstacle> world, double seconds
       const Eigen::Vector2d rel = inverseTransformPoint(h.pose.pose, o.position);
       const Eigen::Vector2d measured = rel + Eigen::Vector2d(noise(rng), noise(rng)) * noise_m;
       const Eigen::Vector2d v = Eigen::Rotation2Dd(-h.pose.pose.rotation_rad) * o.velocity;
-      h.obstacle(o.id, measured.x(), measured.y(), std::max(noise_m, 0.02), v);
+      h.obstacle(o.id, measured.x(), measured.y(), std::max(noise_m, 0.02), v, o.velocity_sigma);
       run.min_centre_distance_m = std::min(run.min_centre_distance_m, rel.norm());
     }
     const WalkRequest w = h.run();
@@ -379,6 +381,48 @@ TEST(PotentialFieldWalker, TimeToContactOfConstantVelocities) {
   o.position_m = {0.3, 0.0};  // within the contact distance and closing: contact now
   EXPECT_EQ(timeToContact(o, {0.0, 0.0}), 0.0);
   EXPECT_TRUE(std::isinf(timeToContact(o, {-0.6, 0.0})));  // leaving faster than it comes
+}
+
+TEST(PotentialFieldWalker, TimeToContactWithUncertainVelocityGrowsTheContactDistance) {
+  PredictedObstacle o{{2.0, 0.0}, {0.0, 0.0}, 0.5, 0.25};
+  EXPECT_NEAR(timeToContact(o, {0.0, 0.0}), 6.0, 1e-12);  // (2 - 0.5) / 0.25: it may come
+  EXPECT_NEAR(timeToContact(o, {0.5, 0.0}), 2.0, 1e-12);  // (2 - 0.5) / (0.5 + 0.25)
+  // Walking away faster than it spreads: never; slower: it catches up.
+  EXPECT_TRUE(std::isinf(timeToContact(o, {-0.3, 0.0})));
+  EXPECT_NEAR(timeToContact(o, {-0.1, 0.0}), 10.0, 1e-12);  // (2 - 0.5) / (0.25 - 0.1)
+  // Passing beside it at 1 m: the spread reaches the path after a while.
+  o.position_m = {0.0, 1.0};
+  o.velocity_mps = {-0.2, 0.0};
+  const double t = timeToContact(o, {0.0, 0.0});
+  ASSERT_TRUE(std::isfinite(t));
+  EXPECT_NEAR(std::hypot(-0.2 * t, 1.0), 0.5 + 0.25 * t, 1e-9);
+  o.growth_mps = 0.0;
+  EXPECT_TRUE(std::isinf(timeToContact(o, {0.0, 0.0})));
+}
+
+TEST(PotentialFieldWalker, UncertainVelocityOfACrossingWalkerIsRespected) {
+  // Walkers cross the robot's way at 0.2 m/s, but their tracks' velocities are as uncertain
+  // as they are large (std 0.2 m/s), so the significant velocity is zero: the spread of where
+  // they may be (vo_velocity_sigmas) keeps the wanted clearance margin, taking them as still
+  // does not.
+  auto worst = [](double sigmas) {
+    double closest = 1e9;
+    for (double x : {0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0}) {
+      Harness h;
+      PotentialFieldParameters p = h.walker.parameters();
+      p.vo_velocity_sigmas = sigmas;
+      h.walker.setParameters(p);
+      h.target(4.0, 0.0);
+      const LoopResult run = simulate(h, {{1, {x, 1.2}, {0.0, -0.2}, 0.2}}, 60.0, 0.05);
+      EXPECT_TRUE(run.reached) << "walker at x=" << x;
+      closest = std::min(closest, run.min_centre_distance_m);
+    }
+    return closest;
+  };
+  const PotentialFieldParameters p;
+  const double wanted = p.robot_radius_m + p.obstacle_radius_m + p.clearance_margin_m;
+  EXPECT_GT(worst(2.0), wanted);
+  EXPECT_LT(worst(0.0), wanted);
 }
 
 TEST(PotentialFieldWalker, StandingRobotStepsOutOfAnApproachingWalkersPath) {

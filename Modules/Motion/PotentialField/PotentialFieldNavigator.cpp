@@ -70,16 +70,34 @@ double walkEllipseNorm(const Eigen::Vector2d& d, const PotentialFieldParameters&
 
 }  // namespace
 
+namespace {
+
+/// |p + w t|^2 - (R + s t)^2 = a t^2 + 2 b t + c for the relative motion w of `o` against a
+/// robot at `velocity` (s: the contact distance's growth).
+struct ContactQuadratic {
+  double a, b, c;
+};
+
+ContactQuadratic contactQuadratic(const PredictedObstacle& o, const Eigen::Vector2d& velocity) {
+  const Eigen::Vector2d w = o.velocity_mps - velocity;  // the obstacle's motion relative to us
+  const double r = o.contact_distance_m;
+  const double s = std::max(0.0, o.growth_mps);
+  return {w.squaredNorm() - s * s, o.position_m.dot(w) - r * s,
+          o.position_m.squaredNorm() - r * r};
+}
+
+}  // namespace
+
 double timeToContact(const PredictedObstacle& o, const Eigen::Vector2d& velocity) {
   constexpr double kNever = std::numeric_limits<double>::infinity();
-  const Eigen::Vector2d w = o.velocity_mps - velocity;  // the obstacle's motion relative to us
-  const double c = o.position_m.squaredNorm() - o.contact_distance_m * o.contact_distance_m;
-  const double b = o.position_m.dot(w);
+  const auto [a, b, c] = contactQuadratic(o, velocity);
   if (c <= 0.0) return b < 0.0 ? 0.0 : kNever;  // within: closing is contact now
-  if (b >= 0.0) return kNever;                  // moving apart
-  const double a = w.squaredNorm();
+  if (a >= 0.0 && b >= 0.0) return kNever;      // moving apart faster than it spreads
+  if (std::abs(a) <= 1e-12) return b < 0.0 ? -c / (2.0 * b) : kNever;
   const double discriminant = b * b - a * c;
-  if (a <= 1e-12 || discriminant <= 0.0) return kNever;  // passes outside
+  if (discriminant <= 0.0) return kNever;  // passes outside
+  // a > 0: the first of two positive roots; a < 0 (spreading faster than it moves): the
+  // only positive one. Both are (-b - sqrt) / a.
   return (-b - std::sqrt(discriminant)) / a;
 }
 
@@ -120,8 +138,12 @@ void PotentialFieldNavigator::predict(const PotentialFieldParameters& p,
     if (!finite(o) || young(o, p)) continue;
     const double inflation = std::min(p.max_uncertainty_inflation_m,
                                       p.uncertainty_sigmas * majorAxisSigma(o.covariance));
+    // An uncertain velocity: where the obstacle can be spreads with time.
+    const double growth = std::min(p.vo_max_growth_mps,
+                                   p.vo_velocity_sigmas * majorAxisSigma(o.velocity_covariance));
     predicted_.push_back({o.position_m, significantVelocity(o, p),
-                          p.robot_radius_m + p.obstacle_radius_m + p.vo_margin_m + inflation});
+                          p.robot_radius_m + p.obstacle_radius_m + p.vo_margin_m + inflation,
+                          growth});
   }
 }
 

@@ -52,10 +52,14 @@ struct PredictedObstacle {
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< robot frame
   Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
   double contact_distance_m = 0.0;  ///< centre distance that counts as contact
+  /// The contact distance grows by this per second of prediction: the track's velocity is
+  /// uncertain, so where it can be spreads with time (0: a certain velocity).
+  double growth_mps = 0.0;
 };
 
 /// Time until a robot walking at `velocity` comes within the contact distance of `o` (both
-/// at constant velocity); 0 if it is within it and closing, infinity if that never happens.
+/// at constant velocity, the distance growing at o.growth_mps); 0 if it is within it and
+/// closing, infinity if that never happens.
 double timeToContact(const PredictedObstacle& o, const Eigen::Vector2d& velocity);
 
 /// Scales (vx, vy, omega) uniformly into the walking engine's ellipsoid

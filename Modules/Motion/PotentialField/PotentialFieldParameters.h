@@ -70,6 +70,12 @@ struct PotentialFieldParameters {
   double boundary_half_y_m = 3.7;
   double boundary_influence_m = 1.0;
   double vo_urgent_s = 1.5;  ///< contact predicted sooner: no turning (all the ellipse to walk)
+  /// A track's velocity std (major axis) times this is how fast its contact distance grows
+  /// with prediction time (0: velocities are taken as certain), at most vo_max_growth_mps:
+  /// an uncertain walker may be anywhere its possible velocities take it, not only where
+  /// its mean velocity does.
+  double vo_velocity_sigmas = 2.0;
+  double vo_max_growth_mps = 0.2;  ///< a walking robot's top speed (the walkers': 0.2 m/s)
 
   template <class V>
   void visit(V& v) {
@@ -114,6 +120,8 @@ struct PotentialFieldParameters {
     v("vo_margin_m", vo_margin_m);
     v("vo_directions", vo_directions);
     v("vo_urgent_s", vo_urgent_s);
+    v("vo_velocity_sigmas", vo_velocity_sigmas);
+    v("vo_max_growth_mps", vo_max_growth_mps);
     v("boundary_half_x_m", boundary_half_x_m);
     v("boundary_half_y_m", boundary_half_y_m);
     v("boundary_influence_m", boundary_influence_m);
