@@ -1,7 +1,7 @@
 # PotentialFieldWalker: potential-field navigation (docs/navigation.md). Distances between centres.
 robot_radius_m: 0.15  # NAO footprint radius
 obstacle_radius_m: 0.15  # tracked obstacles are robots of the same size
-clearance_margin_m: 0.06  # wanted free space between the two footprints
+clearance_margin_m: 0.04  # wanted free space between the two footprints (0.06 before the velocity filter's growing contact distance, docs/results-navigation.md)
 uncertainty_sigmas: 1.0  # times the covariance's major-axis std dev
 max_uncertainty_inflation_m: 0.25  # cap for very uncertain tracks
 approach_time_s: 0.8  # inflation = closing speed * this

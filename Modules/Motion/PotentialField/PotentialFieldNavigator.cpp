@@ -82,8 +82,7 @@ ContactQuadratic contactQuadratic(const PredictedObstacle& o, const Eigen::Vecto
   const Eigen::Vector2d w = o.velocity_mps - velocity;  // the obstacle's motion relative to us
   const double r = o.contact_distance_m;
   const double s = std::max(0.0, o.growth_mps);
-  return {w.squaredNorm() - s * s, o.position_m.dot(w) - r * s,
-          o.position_m.squaredNorm() - r * r};
+  return {w.squaredNorm() - s * s, o.position_m.dot(w) - r * s, o.position_m.squaredNorm() - r * r};
 }
 
 }  // namespace
@@ -139,8 +138,8 @@ void PotentialFieldNavigator::predict(const PotentialFieldParameters& p,
     const double inflation = std::min(p.max_uncertainty_inflation_m,
                                       p.uncertainty_sigmas * majorAxisSigma(o.covariance));
     // An uncertain velocity: where the obstacle can be spreads with time.
-    const double growth = std::min(p.vo_max_growth_mps,
-                                   p.vo_velocity_sigmas * majorAxisSigma(o.velocity_covariance));
+    const double growth =
+        std::min(p.vo_max_growth_mps, p.vo_velocity_sigmas * majorAxisSigma(o.velocity_covariance));
     predicted_.push_back({o.position_m, significantVelocity(o, p),
                           p.robot_radius_m + p.obstacle_radius_m + p.vo_margin_m + inflation,
                           growth});

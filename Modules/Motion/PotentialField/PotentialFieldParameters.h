@@ -8,7 +8,7 @@ struct PotentialFieldParameters {
   // Geometry.
   double robot_radius_m = 0.15;      ///< NAO footprint radius
   double obstacle_radius_m = 0.15;   ///< tracked obstacles are robots of the same size
-  double clearance_margin_m = 0.06;  ///< wanted free space between the two footprints
+  double clearance_margin_m = 0.04;  ///< wanted free space between the two footprints
   // Inflation of an obstacle's radius (its uncertainty and its approach).
   double uncertainty_sigmas = 1.0;            ///< times the covariance's major-axis std dev
   double max_uncertainty_inflation_m = 0.25;  ///< cap for very uncertain tracks
