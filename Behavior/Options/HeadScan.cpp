@@ -31,8 +31,38 @@ const TrackedObstacle* HeadScan::nearestObstacle() const {
   return nearest;
 }
 
+const TrackedObstacle* HeadScan::threat() const {
+  if (params_.threat_horizon_s <= 0.0) return nullptr;
+  const TrackedObstacle* nearest = nullptr;
+  for (const auto& o : world_.obstacles->obstacles) {
+    if (!o.confirmed || !o.position_m.allFinite() || !o.velocity_mps.allFinite()) continue;
+    const double distance = o.position_m.norm();
+    if (distance > params_.near_obstacle_m) continue;
+    // Closest approach of its own motion to the robot's centre: the head needs to know who
+    // comes, whatever the robot does (that is the walker's business).
+    const Eigen::Vector2d& v = o.velocity_mps;
+    const double t = v.squaredNorm() > 1e-12 ? std::clamp(-o.position_m.dot(v) / v.squaredNorm(),
+                                                          0.0, params_.threat_horizon_s)
+                                             : 0.0;
+    if ((o.position_m + v * t).norm() >= params_.threat_distance_m) continue;
+    if (nearest == nullptr || distance < nearest->position_m.norm()) nearest = &o;
+  }
+  return nearest;
+}
+
 const TrackedObstacle* HeadScan::target() {
   const double now = world_.frame->time_s;
+  if (const TrackedObstacle* coming = threat()) {
+    // Only a target younger than min_target_s delays the switch (no head flicker).
+    const bool hold = target_id_ != coming->id && now - target_since_s_ < params_.min_target_s;
+    if (!hold) {
+      if (coming->id != target_id_) {
+        target_id_ = coming->id;
+        target_since_s_ = now;
+      }
+      return coming;
+    }
+  }
   const TrackedObstacle* kept = nullptr;
   const TrackedObstacle* stalest = nullptr;
   double stalest_score = 0.0;

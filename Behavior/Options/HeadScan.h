@@ -27,6 +27,13 @@ struct HeadScanParameters {
   double glance_interval_s = 0.0;
   double glance_yaw_rad = 1.8;
   double glance_hold_s = 0.3;
+  /// A near track whose own predicted path (constant velocity, within threat_horizon_s; 0:
+  /// off) comes nearer than threat_distance_m to the robot's centre (or is that near already)
+  /// is a threat: the head
+  /// looks at the nearest threat rather than at the nearest or the stalest track, so that
+  /// the walker coming at the robot stays measured (glances still happen).
+  double threat_horizon_s = 2.0;
+  double threat_distance_m = 0.7;
   template <class V>
   void visit(V& v) {
     v("sweep_amplitude_rad", sweep_amplitude_rad);
@@ -44,6 +51,8 @@ struct HeadScanParameters {
     v("glance_interval_s", glance_interval_s);
     v("glance_yaw_rad", glance_yaw_rad);
     v("glance_hold_s", glance_hold_s);
+    v("threat_horizon_s", threat_horizon_s);
+    v("threat_distance_m", threat_distance_m);
   }
 };
 
@@ -62,9 +71,12 @@ class HeadScan : public StateOption<HeadScanState> {
   void action(OptionCycle& cycle) override;
   [[nodiscard]] double walkingDirection() const;
   [[nodiscard]] const TrackedObstacle* nearestObstacle() const;
-  /// The near track to look at: the one kept for min_target_s, else the stalest (if unseen
-  /// for refresh_after_s), else the nearest.
+  /// The near track to look at: the nearest threat (unless another target is younger than
+  /// min_target_s), else the one kept for min_target_s, else the stalest (if unseen for
+  /// refresh_after_s), else the nearest.
   const TrackedObstacle* target();
+  /// The nearest near track whose predicted path comes within threat_distance_m (none: null).
+  [[nodiscard]] const TrackedObstacle* threat() const;
   [[nodiscard]] double glanceDuration() const;
 
   int target_id_ = -1;

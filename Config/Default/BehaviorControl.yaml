@@ -19,3 +19,5 @@ head_scan:
   glance_interval_s: 0.0  # look to a side (alternating) this often; 0: never (navigation scenes: 1.5)
   glance_yaw_rad: 1.8
   glance_hold_s: 0.3
+  threat_horizon_s: 2.0  # a near track whose own path comes within threat_distance_m in this time is looked at first; 0: off
+  threat_distance_m: 0.7

@@ -180,6 +180,36 @@ TEST(HeadScan, LooksAtTheNearTrackUnseenLongest) {
   EXPECT_LT(h.head.yaw_rad, 0.0);
 }
 
+TEST(HeadScan, LooksAtAWalkerComingAtTheRobotBeforeTheNearestTrack) {
+  // A still track ahead-right (0.9 m) is the nearest; a confirmed walker on the left (1.02 m)
+  // comes at the robot's path at 0.25 m/s (nearest approach within 2 s: 0.54 m). Both are
+  // seen every cycle.
+  auto yaw_after_1s = [](double threat_horizon_s) {
+    Harness h({{3.0, 0.0}});
+    BehaviorControlParameters p = h.behavior.parameters();
+    p.head_scan.threat_horizon_s = threat_horizon_s;
+    h.behavior.setParameters(p);
+    TrackedObstacle still;
+    still.id = 1;
+    still.position_m = {0.85, -0.3};
+    still.confirmed = true;
+    TrackedObstacle coming;
+    coming.id = 2;
+    coming.position_m = {0.2, 1.0};
+    coming.velocity_mps = {0.0, -0.25};
+    coming.confirmed = true;
+    h.tracked.obstacles = {still, coming};
+    for (int i = 0; i < 30; ++i) {
+      for (auto& o : h.tracked.obstacles) o.last_seen_s = h.frame.time_s;
+      h.run();
+    }
+    EXPECT_EQ(h.stateOf("HeadScan"), "look_at_obstacle");
+    return h.head.yaw_rad;
+  };
+  EXPECT_GT(yaw_after_1s(2.0), 1.0);  // towards the walker on the left
+  EXPECT_LT(yaw_after_1s(0.0), 0.0);  // without threats: the nearest, on the right
+}
+
 TEST(BehaviorControl, RecordsTheOptionGraphEachCycle) {
   Harness h({{3.0, 0.0}});
   h.run();
