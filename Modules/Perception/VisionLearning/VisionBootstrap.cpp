@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "Framework/Error.h"
@@ -85,6 +86,18 @@ DatasetSpec protocolSpec(const char* name, int per_class, std::uint64_t seed, in
   s.seed = seed * 1000 + static_cast<std::uint64_t>(set);
   s.masks = masks;
   return s;
+}
+
+/// Keeps a candidate and its model when it beats the best so far on validation (ties keep
+/// the earlier one).
+template <class Model>
+void keepIfBetter(const TunedCandidate& candidate, std::unique_ptr<Model>& model,
+                  double& best_accuracy, TunedCandidate& best, std::unique_ptr<Model>& chosen) {
+  if (candidate.validation.accuracy() > best_accuracy + 1e-12) {
+    best_accuracy = candidate.validation.accuracy();
+    best = candidate;
+    chosen = std::move(model);
+  }
 }
 
 }  // namespace
@@ -188,11 +201,7 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
                      option.mser.min_area};
     say(o, describe(c));
     result.mser_candidates.push_back(c);
-    if (c.validation.accuracy() > best_accuracy + 1e-12) {
-      best_accuracy = c.validation.accuracy();
-      result.mser_sift = c;
-      best = std::move(recognizer);
-    }
+    keepIfBetter(c, recognizer, best_accuracy, result.mser_sift, best);
   }
   best->save((learned_dir / "mser_sift_database.bin").string());
   result.files.push_back("mser_sift_database.bin");
@@ -210,11 +219,7 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
           "sift",     "",  0.0,  tuned.threshold, tuned.validation, sift->database().size(),
           tuned.rule, 0.0, known};
       say(o, describe(c));
-      if (c.validation.accuracy() > best_sift + 1e-12) {
-        best_sift = c.validation.accuracy();
-        result.sift = c;
-        chosen = std::move(sift);
-      }
+      keepIfBetter(c, sift, best_sift, result.sift, chosen);
     }
     chosen->save((learned_dir / "dog_sift_database.bin").string());
     result.files.push_back("dog_sift_database.bin");
@@ -238,11 +243,7 @@ BootstrapResult runBootstrap(const BootstrapOptions& o, const std::filesystem::p
       c.fern_views = views;
       say(o, describe(c));
       result.fern_candidates.push_back(c);
-      if (c.validation.accuracy() > best_fern + 1e-12) {
-        best_fern = c.validation.accuracy();
-        result.fern = c;
-        chosen = std::move(ferns);
-      }
+      keepIfBetter(c, ferns, best_fern, result.fern, chosen);
     }
     if (!chosen) throw Error("learn vision: no FERN view count to try");
     chosen->save((learned_dir / "fern_model.bin").string());
