@@ -38,9 +38,8 @@ void ColorMap::update(ColorObstaclePercept& out) {
     ++invalid_matrices_;
     return;
   }
-  out.obstacles =
-      detectColorRobots(params.detector, work_, camera_matrix->camera_to_robot, *camera_info,
-                        &implausible_robots_);
+  out.obstacles = detectColorRobots(params.detector, work_, camera_matrix->camera_to_robot,
+                                    *camera_info, &implausible_robots_);
   out.image_processed = true;
 }
 
