@@ -29,7 +29,7 @@ struct FernParameters {
   /// Random affine views per training keypoint (+ identity): 5000 as in the authors' reference
   /// implementation (OpenCV 2.x legacy FernClassifier, DEFAULT_VIEWS).
   int training_views = 5000;
-  double max_rotation_rad = 0.35;   ///< views rotate by up to this (robots stand upright)
+  double max_rotation_rad = 0.35;  ///< views rotate by up to this (robots stand upright)
   double min_scale = 0.6;
   double max_scale = 1.6;
   double max_shear = 0.15;
