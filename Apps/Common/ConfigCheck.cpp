@@ -1,5 +1,6 @@
 #include "Apps/Common/ConfigCheck.h"
 
+#include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <cctype>
 
@@ -37,6 +38,48 @@ void checkParameterFiles(const ConfigPaths& paths) {
     }
   }
 }
+/// Leaf keys (dotted paths) whose values differ between the code-default-based parameters `a`
+/// and the Default-based ones `b`, each as a warning text.
+void differingKeys(const YAML::Node& a, const YAML::Node& b, const std::string& prefix,
+                   std::vector<std::string>& out) {
+  if (a.IsMap() && b.IsMap()) {
+    for (const auto& entry : a) {
+      const auto key = entry.first.as<std::string>();
+      differingKeys(entry.second, b[key], prefix.empty() ? key : prefix + "." + key, out);
+    }
+    return;
+  }
+  if (YAML::Dump(a) != YAML::Dump(b))
+    out.push_back("'" + prefix + "' is left out: the code default " + YAML::Dump(a) +
+                  " applies, not Default " + YAML::Dump(b));
+}
+
+/// A module file found before Default's replaces it whole (docs/architecture.md): the keys it
+/// leaves out take the code defaults. Warns where those differ from Default's values.
+void warnOfShadowedDefaults(const ConfigPaths& paths, std::vector<std::string>& warnings) {
+  const auto default_dir = paths.root / "Default";
+  if (!std::filesystem::is_directory(default_dir)) return;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(default_dir))
+    if (entry.is_regular_file() && isModuleParameterFile(entry.path())) files.push_back(entry);
+  std::sort(files.begin(), files.end());
+  for (const auto& default_file : files) {
+    const auto found = paths.find(default_file.filename().string());
+    if (!found || *found == default_file) continue;
+    const std::string name = default_file.stem().string();
+    const auto effective = ModuleRegistry::create(name);
+    const auto layered = ModuleRegistry::create(name);
+    if (!effective || !layered) continue;
+    effective->loadParameters(loadYamlFile(found->string()), found->string());
+    layered->loadParameters(loadYamlFile(default_file.string()), default_file.string());
+    layered->loadParameters(loadYamlFile(found->string()), found->string());
+    std::vector<std::string> keys;
+    differingKeys(YAML::Load(effective->parametersYaml()), YAML::Load(layered->parametersYaml()),
+                  "", keys);
+    for (const auto& key : keys) warnings.push_back(found->string() + ": " + key);
+  }
+}
+
 }  // namespace
 
 ScenarioValidator::ScenarioValidator(const char* name_, Check check_)
@@ -55,10 +98,11 @@ std::vector<std::string> listScenarios(const std::filesystem::path& root) {
 }
 
 ScenarioCheck checkScenario(const std::filesystem::path& root, const std::string& scenario) {
-  ScenarioCheck result{scenario, false, "", {}};
+  ScenarioCheck result{scenario, false, "", {}, {}};
   try {
     const ConfigPaths paths{root, scenario, ""};
     checkParameterFiles(paths);
+    warnOfShadowedDefaults(paths, result.warnings);
     for (const auto* v = validatorListHead; v != nullptr; v = v->next) v->check(paths);
     const Cognition cognition(paths);
     result.order = cognition.order();

@@ -13,6 +13,9 @@ struct ScenarioCheck {
   bool ok = false;
   std::string error;               ///< first problem found (file:line: key: what)
   std::vector<std::string> order;  ///< scheduled modules when ok
+  /// Not errors: a scenario's or robot's module file that replaces Default's but leaves out
+  /// keys whose code default differs from Default's value (file: key, code vs Default value).
+  std::vector<std::string> warnings;
 };
 
 /// Extra validation of a scenario directory beyond modules and parameters (for example the
@@ -29,7 +32,8 @@ struct ScenarioValidator {
 std::vector<std::string> listScenarios(const std::filesystem::path& root);
 
 /// Validates one scenario: modules.yaml files, the provider graph, every parameter file along
-/// its search path (also of modules it does not run) and the registered validators.
+/// its search path (also of modules it does not run) and the registered validators; warns of
+/// module files that leave out keys Default/ sets otherwise than the code.
 ScenarioCheck checkScenario(const std::filesystem::path& root, const std::string& scenario);
 
 }  // namespace cuefusion::app

@@ -29,9 +29,13 @@ int runCheckConfig(const std::vector<std::string>& argv) {
   for (const auto& name : scenarios) {
     const ScenarioCheck check = checkScenario(root, name);
     all_ok = all_ok && check.ok;
-    report.push_back(
-        {{"scenario", name}, {"ok", check.ok}, {"error", check.error}, {"modules", check.order}});
+    report.push_back({{"scenario", name},
+                      {"ok", check.ok},
+                      {"error", check.error},
+                      {"modules", check.order},
+                      {"warnings", check.warnings}});
     if (args.has("json")) continue;
+    for (const auto& warning : check.warnings) std::cout << "warning " << warning << "\n";
     if (check.ok) {
       std::cout << "ok      " << name << " (" << check.order.size() << " modules)\n";
     } else {

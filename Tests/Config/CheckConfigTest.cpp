@@ -61,6 +61,8 @@ TEST(CheckConfig, EveryCommittedScenarioIsValid) {
     const auto check = app::checkScenario(root, name);
     EXPECT_TRUE(check.ok) << name << ": " << check.error;
     EXPECT_FALSE(check.order.empty()) << name;
+    // No committed override silently swaps a Default value for the code's.
+    EXPECT_TRUE(check.warnings.empty()) << name << ": " << check.warnings.front();
   }
 }
 
@@ -94,6 +96,28 @@ TEST(CheckConfig, ParameterFileOfAModuleNotScheduledIsStillChecked) {
   const auto check = app::checkScenario(config.root(), "s");
   EXPECT_FALSE(check.ok);
   EXPECT_NE(check.error.find("key 'min_range_m'"), std::string::npos) << check.error;
+}
+
+TEST(CheckConfig, WarnsWhenAScenarioFileDropsADefaultThatDiffersFromTheCode) {
+  TempConfig config;
+  config.write("Default/modules.yaml", "boundary: [SonarData]\n");
+  config.write("Default/SonarModel.yaml", "max_range_m: 1.11\nmin_range_m: 0.2\n");
+  config.write("Scenarios/s/modules.yaml", "providers:\n  SonarObstaclePercept: SonarModel\n");
+  // Replaces Default's file whole: max_range_m falls back to the code's default, not 1.11.
+  const auto file = config.write("Scenarios/s/SonarModel.yaml", "min_range_m: 0.3\n");
+  const auto check = app::checkScenario(config.root(), "s");
+  EXPECT_TRUE(check.ok) << check.error;  // a warning, not an error
+  ASSERT_EQ(check.warnings.size(), 1u);
+  EXPECT_NE(check.warnings[0].find(file.string() + ": 'max_range_m'"), std::string::npos)
+      << check.warnings[0];
+  EXPECT_NE(check.warnings[0].find("Default 1.11"), std::string::npos) << check.warnings[0];
+  const auto [status, output] = runCli("check-config --config " + config.root().string());
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("warning " + file.string() + ": 'max_range_m'"), std::string::npos)
+      << output;
+  // A scenario file that keeps the key, or a Default that equals the code, warns of nothing.
+  config.write("Scenarios/s/SonarModel.yaml", "min_range_m: 0.3\nmax_range_m: 1.11\n");
+  EXPECT_TRUE(app::checkScenario(config.root(), "s").warnings.empty());
 }
 
 TEST(CheckConfig, ParameterFileForAnUnknownModuleIsAnError) {
