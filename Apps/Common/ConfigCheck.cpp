@@ -21,14 +21,19 @@ bool isModuleParameterFile(const std::filesystem::path& file) {
   return file.extension() == ".yaml" && std::isupper(static_cast<unsigned char>(name[0])) != 0;
 }
 
+/// The module parameter files of a config directory, sorted (none if it does not exist).
+std::vector<std::filesystem::path> moduleParameterFiles(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  if (!std::filesystem::is_directory(dir)) return files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.is_regular_file() && isModuleParameterFile(entry.path())) files.push_back(entry);
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 void checkParameterFiles(const ConfigPaths& paths) {
   for (const auto& dir : paths.searchPath()) {
-    if (!std::filesystem::is_directory(dir)) continue;
-    std::vector<std::filesystem::path> files;
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-      if (entry.is_regular_file() && isModuleParameterFile(entry.path())) files.push_back(entry);
-    std::sort(files.begin(), files.end());
-    for (const auto& file : files) {
+    for (const auto& file : moduleParameterFiles(dir)) {
       const auto module = ModuleRegistry::create(file.stem().string());
       if (!module)
         throw ConfigError(file.string(), 0, "",
@@ -38,6 +43,7 @@ void checkParameterFiles(const ConfigPaths& paths) {
     }
   }
 }
+
 /// Leaf keys (dotted paths) whose values differ between the code-default-based parameters `a`
 /// and the Default-based ones `b`, each as a warning text.
 void differingKeys(const YAML::Node& a, const YAML::Node& b, const std::string& prefix,
@@ -57,13 +63,7 @@ void differingKeys(const YAML::Node& a, const YAML::Node& b, const std::string& 
 /// A module file found before Default's replaces it whole (docs/architecture.md): the keys it
 /// leaves out take the code defaults. Warns where those differ from Default's values.
 void warnOfShadowedDefaults(const ConfigPaths& paths, std::vector<std::string>& warnings) {
-  const auto default_dir = paths.root / "Default";
-  if (!std::filesystem::is_directory(default_dir)) return;
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(default_dir))
-    if (entry.is_regular_file() && isModuleParameterFile(entry.path())) files.push_back(entry);
-  std::sort(files.begin(), files.end());
-  for (const auto& default_file : files) {
+  for (const auto& default_file : moduleParameterFiles(paths.root / "Default")) {
     const auto found = paths.find(default_file.filename().string());
     if (!found || *found == default_file) continue;
     const std::string name = default_file.stem().string();
