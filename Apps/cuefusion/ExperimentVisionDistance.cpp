@@ -172,9 +172,8 @@ int runDistance(const std::string& scheme, const std::vector<std::string>& argv)
       errors.bearing.push_back(normalizeAngle(d.bearing_rad - o.bearing_rad));
       if (verbose) {
         // The ground distance of the box's bottom row, to compare with the scheme's estimate.
-        const auto feet = imageToPlane(
-            cameraToRobot(s.view.kinematics, s.view.head_yaw_rad, s.view.head_pitch_rad),
-            s.view.info, {d.x_px + 0.5 * d.width_px, d.y_px + d.height_px}, 0.0);
+        const auto feet = imageToPlane(camera.camera_to_robot, s.view.info,
+                                       {d.x_px + 0.5 * d.width_px, d.y_px + d.height_px}, 0.0);
         std::printf(
             "image %3zu box %d,%d %dx%d truth box %d,%d %dx%d vis %.2f: d %.2f true %.2f (%+.2f) "
             "feet %.2f b %+.3f true %+.3f score %.0f\n",

@@ -132,6 +132,11 @@ Stat ExperimentRun::trainingTime(Method method, int images) {
   const auto& set = training();
   std::vector<double> ms;
   const int n = std::min<int>(images, static_cast<int>(set.size()));
+  // The learned configurations, read once: the FERN one comes from loading its whole model.
+  const features::MserSiftParameters mser =
+      mserParameters("k_sqrt", learnedK(learned_dir_), learnedMserRegions(learned_dir_));
+  const features::FernParameters fern =
+      method == Method::fern ? learnedFernParameters(learned_dir_) : features::FernParameters{};
   // Alternate positives and negatives so a short run sees both kinds of image.
   for (int i = 0; i < n; ++i) {
     const std::size_t index = (i % 2 == 0) ? static_cast<std::size_t>(i / 2)
@@ -139,14 +144,12 @@ Stat ExperimentRun::trainingTime(Method method, int images) {
     const std::vector<features::LabelledImage> one = labelledImages({set[index]});
     std::unique_ptr<Recognizer> r;
     if (method == Method::mser_sift)
-      r = std::make_unique<SiftRecognizer>(
-          mserParameters("k_sqrt", learnedK(learned_dir_), learnedMserRegions(learned_dir_)),
-          features::DatabaseTrainingParameters{});
+      r = std::make_unique<SiftRecognizer>(mser, features::DatabaseTrainingParameters{});
     else if (method == Method::sift)
       r = std::make_unique<SiftRecognizer>(cappedDogParameters(),
                                            features::DatabaseTrainingParameters{});
     else
-      r = std::make_unique<FernRecognizer>(learnedFernParameters(learned_dir_));
+      r = std::make_unique<FernRecognizer>(fern);
     const auto start = std::chrono::steady_clock::now();
     r->train(one);
     const auto stop = std::chrono::steady_clock::now();
