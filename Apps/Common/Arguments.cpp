@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <iostream>
+#include <sstream>
 
 #include "Framework/ConfigPaths.h"
 
@@ -101,6 +102,14 @@ int Arguments::getInt(const std::string& name) const {
   if (ec != std::errc() || end != v.data() + v.size())
     throw UsageError(command_ + ": --" + name + " expects an integer, got '" + v + "'");
   return result;
+}
+
+std::vector<std::string> Arguments::getList(const std::string& name) const {
+  std::vector<std::string> items;
+  std::istringstream list(get(name));
+  std::string item;
+  while (std::getline(list, item, ',')) items.push_back(item);
+  return items;
 }
 
 double Arguments::getDouble(const std::string& name) const {

@@ -33,6 +33,9 @@ class Arguments {
   [[nodiscard]] bool has(const std::string& name) const;
   [[nodiscard]] std::string get(const std::string& name) const;
   [[nodiscard]] int getInt(const std::string& name) const;
+  /// The comma-separated items of an option's value, empty ones kept ("a,,b" -> a, "", b; a
+  /// trailing comma adds none), for the command to validate.
+  [[nodiscard]] std::vector<std::string> getList(const std::string& name) const;
   [[nodiscard]] double getDouble(const std::string& name) const;
   [[nodiscard]] std::string usage() const;
 

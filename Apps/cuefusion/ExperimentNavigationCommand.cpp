@@ -117,10 +117,7 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   if (first_seed < 0) throw UsageError("experiment navigation: --seed must be >= 0");
   std::vector<std::string> policies;
   {
-    std::string list = args.get("policies") + ",";
-    for (std::size_t start = 0, comma; (comma = list.find(',', start)) != std::string::npos;
-         start = comma + 1) {
-      const std::string p = list.substr(start, comma - start);
+    for (const std::string& p : args.getList("policies")) {
       if (p.empty()) continue;
       if (std::find(std::begin(kPolicies), std::end(kPolicies), p) == std::end(kPolicies))
         throw UsageError("experiment navigation: unknown policy '" + p +

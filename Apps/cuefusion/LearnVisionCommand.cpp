@@ -61,9 +61,7 @@ int runLearnVision(const std::vector<std::string>& argv) {
   options.train_fern = !args.has("no-fern");
   options.mser_delta_min_area.clear();
   {
-    std::istringstream list(args.get("mser-regions"));
-    std::string item;
-    while (std::getline(list, item, ',')) {
+    for (const std::string& item : args.getList("mser-regions")) {
       int delta = 0, area = 0;
       char colon = 0;
       std::istringstream one(item);
@@ -77,9 +75,7 @@ int runLearnVision(const std::vector<std::string>& argv) {
   }
   options.fern_views.clear();
   {
-    std::istringstream list(args.get("fern-views"));
-    std::string item;
-    while (std::getline(list, item, ',')) {
+    for (const std::string& item : args.getList("fern-views")) {
       int views = 0;
       std::istringstream one(item);
       if (!(one >> views) || views < 0 || !one.eof())
@@ -139,15 +135,15 @@ int runLearnVision(const std::vector<std::string>& argv) {
   std::cout << "  SIFT threshold " << r.sift.threshold << ": TP "
             << 100.0 * r.sift.validation.tpRate() << " %, TN " << 100.0 * r.sift.validation.tnRate()
             << " %\n";
-  if (options.train_fern)
+  if (options.train_fern) {
     for (const auto& c : r.fern_candidates)
       std::cout << "    FERN " << c.fern_views << " views, threshold " << c.threshold << ": TP "
                 << 100.0 * c.validation.tpRate() << " %, TN " << 100.0 * c.validation.tnRate()
                 << " %\n";
-  if (options.train_fern)
     std::cout << "  FERN chosen: " << r.fern.fern_views << " views, threshold " << r.fern.threshold
               << ": TP " << 100.0 * r.fern.validation.tpRate() << " %, TN "
               << 100.0 * r.fern.validation.tnRate() << " %\n";
+  }
   return 0;
 }
 

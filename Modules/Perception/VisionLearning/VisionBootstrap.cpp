@@ -110,8 +110,6 @@ DatasetSpec validationSpec(std::uint64_t seed) {
 
 DatasetSpec testSpec(std::uint64_t seed) { return protocolSpec("test", 150, seed, 3, false); }
 
-features::FernParameters bootstrapFernParameters() { return {}; }
-
 features::DogSiftParameters cappedDogParameters() {
   features::DogSiftParameters p;
   p.nfeatures = 200;

@@ -26,9 +26,6 @@ DatasetSpec testSpec(std::uint64_t seed);        ///< 150 + 150, rooms never use
 /// OpenCV SIFT with at most 200 keypoints per image (the baseline's learned configuration).
 features::DogSiftParameters cappedDogParameters();
 
-/// The FERN configuration trained by the bootstrap and timed by the experiments.
-features::FernParameters bootstrapFernParameters();
-
 /// Options of the bootstrap.
 struct BootstrapOptions {
   std::uint64_t seed = 1;
@@ -45,7 +42,7 @@ struct BootstrapOptions {
   ColorTableLearningParameters color;
   features::DatabaseTrainingParameters database;
   /// FERN's parameters apart from its random affine views per training keypoint.
-  features::FernParameters fern = bootstrapFernParameters();
+  features::FernParameters fern;
   /// FERN's views per training keypoint (training cost grows with them): the reference
   /// implementation's count by default; with several, the validation set chooses, the fewer
   /// views on a tie (`--fern-views` for sensitivity sweeps).

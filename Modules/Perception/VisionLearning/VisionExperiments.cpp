@@ -64,7 +64,7 @@ features::MserParameters learnedMserRegions(const std::filesystem::path& learned
 
 features::FernParameters learnedFernParameters(const std::filesystem::path& learned_dir) {
   const auto file = learned_dir / "fern_model.bin";
-  if (!std::filesystem::exists(file)) return bootstrapFernParameters();
+  if (!std::filesystem::exists(file)) return {};
   return features::FernClassifier::load(file).parameters();
 }
 

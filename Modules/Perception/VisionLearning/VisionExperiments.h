@@ -64,7 +64,7 @@ bool learnedKnownPlaces(const std::filesystem::path& learned_dir);
 features::MserParameters learnedMserRegions(const std::filesystem::path& learned_dir);
 
 /// The FERN configuration of the learned model (its training views included), or
-/// bootstrapFernParameters() when there is no model.
+/// the defaults when there is no model.
 features::FernParameters learnedFernParameters(const std::filesystem::path& learned_dir);
 
 /// Draws accuracy against threshold (two curves: TP and TN rates, %) as a PNG.
