@@ -68,10 +68,6 @@ double walkEllipseNorm(const Eigen::Vector2d& d, const PotentialFieldParameters&
   return std::sqrt(std::pow(d.x() / ax, 2) + std::pow(d.y() / p.max_sideways_mps, 2));
 }
 
-}  // namespace
-
-namespace {
-
 /// |p + w t|^2 - (R + s t)^2 = a t^2 + 2 b t + c for the relative motion w of `o` against a
 /// robot at `velocity` (s: the contact distance's growth).
 struct ContactQuadratic {

@@ -21,7 +21,7 @@ struct RobotColorDetectorParameters {
   double white_search_factor = 2.5;  ///< body search below the parts, x the group height
   double min_white_ratio = 0.5;      ///< white body pixels per coloured pixel
   double robot_height_m = 0.58;
-  double robot_width_m = 0.30;  ///< used when the box is clipped at the top or bottom
+  double robot_width_m = 0.30;  ///< used when neither end gives a distance (both cut off)
   int border_margin_px = 1;     ///< a box this close to the border counts as clipped
   /// Geometric plausibility (as the known robot size allows): when the feet and the head are
   /// both in the image, the distance from the box's height and the feet's ground distance
