@@ -19,6 +19,8 @@ namespace cuefusion::app {
 namespace {
 
 constexpr const char* kPolicies[] = {"none", "sonar", "color", "mser_sift", "fused"};
+/// Not one of the paper's policies: the fused walker on perfect obstacle knowledge.
+constexpr const char* kUpperBound = "oracle";
 
 /// The outcome of one crossing trial for robot 0.
 struct Trial {
@@ -105,7 +107,8 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       .option("trials", "N", "trials per policy", "20")
       .option("seed", "N", "seed of the first trial", "1")
       .option("scenario", "NAME", "scenario file to run", "crossing-dense")
-      .option("policies", "LIST", "comma-separated subset of none,sonar,color,mser_sift,fused",
+      .option("policies", "LIST", "comma-separated subset of none,sonar,color,mser_sift,fused (and oracle: perfect "
+              "obstacle knowledge, an upper bound)",
               "none,sonar,color,mser_sift,fused")
       .flag("quiet", "no progress on stderr")
       .flag("per-trial", "one line per trial on stderr (seed, outcome, end position)")
@@ -119,9 +122,10 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   {
     for (const std::string& p : args.getList("policies")) {
       if (p.empty()) continue;
-      if (std::find(std::begin(kPolicies), std::end(kPolicies), p) == std::end(kPolicies))
+      if (p != kUpperBound &&
+          std::find(std::begin(kPolicies), std::end(kPolicies), p) == std::end(kPolicies))
         throw UsageError("experiment navigation: unknown policy '" + p +
-                         "' (none, sonar, color, mser_sift, fused)");
+                         "' (none, sonar, color, mser_sift, fused, oracle)");
       policies.push_back(p);
     }
   }

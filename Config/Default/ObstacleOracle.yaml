@@ -1,0 +1,9 @@
+# ObstacleOracle: TrackedObstacles from the simulator's truth (an oracle, not a tracker).
+range_m: 4.0
+position_noise_m: 0.0
+velocity_noise_mps: 0.0
+min_reported_position_std_m: 0.01
+min_reported_velocity_std_mps: 0.01
+memory_s: 0.0  # > 0: only what the camera saw in the last memory_s, predicted from the sighting
+camera_half_fov_rad: 0.42
+seed: 1
