@@ -41,12 +41,19 @@ int runExperimentH2(const std::vector<std::string>& argv) {
   args.standard()
       .option("seed", "N", "seed of the trials", "1")
       .option("trials", "N", "number of trials", "50")
-      .option("scenario", "NAME", "config scenario selecting the percept providers");
+      .option("scenario", "NAME", "config scenario selecting the percept providers")
+      .option("obstacle-speed", "MPS",
+              "the obstacle's top speed (a new heading and speed up to this every second; 0: "
+              "it stands still, which isolates Eq. 4 from the obstacle's unobserved motion)",
+              "0.15");
   if (!args.parse(argv)) return 0;
   const std::filesystem::path root = args.get("config");
   const int seed = args.getInt("seed");
   const int trials = args.getInt("trials");
+  const double obstacle_speed_mps = args.getDouble("obstacle-speed");
   if (seed < 0 || trials < 1) throw UsageError("experiment h2: --seed >= 0 and --trials >= 1");
+  if (!(obstacle_speed_mps >= 0.0 && obstacle_speed_mps <= 1.0))
+    throw UsageError("experiment h2: --obstacle-speed must be in [0, 1] m/s");
   const fusion::PerceptChoice choice =
       fusion::choosePercepts(root, args.has("scenario") ? args.get("scenario") : "");
   if (!choice.fallback_reason.empty())
@@ -99,7 +106,7 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       // The obstacle walks randomly: a new heading and speed (<= 0.15 m/s) every second.
       if (cycle % 30 == 0) {
         const double heading = 6.2832 * unit(rng);
-        const double speed = 0.15 * unit(rng);
+        const double speed = obstacle_speed_mps * unit(rng);
         velocity = speed * Eigen::Vector2d(std::cos(heading), std::sin(heading));
       }
       Pose2D pose = rig.obstaclePose(0);
@@ -143,13 +150,14 @@ int runExperimentH2(const std::vector<std::string>& argv) {
         {"scored_frames", with.size()},
         {"trials", trials},
         {"seed", seed},
+        {"obstacle_speed_mps", obstacle_speed_mps},
         {"config_scenario", choice.config_scenario},
         {"oracle_fallback", choice.fallback_reason}};
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::printf("experiment h2 (seed %d, %d trials, %zu scored frames, %s)\n", seed, trials,
-              with.size(), choice.config_scenario.c_str());
+  std::printf("experiment h2 (seed %d, %d trials, %zu scored frames, %s, obstacle <= %.2f m/s)\n",
+              seed, trials, with.size(), choice.config_scenario.c_str(), obstacle_speed_mps);
   if (!choice.fallback_reason.empty())
     std::printf("  WARNING: VM is PerceptOracle noise, not MSERSIFTDetector: %s\n",
                 choice.fallback_reason.c_str());
