@@ -107,7 +107,8 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       .option("trials", "N", "trials per policy", "20")
       .option("seed", "N", "seed of the first trial", "1")
       .option("scenario", "NAME", "scenario file to run", "crossing-dense")
-      .option("policies", "LIST", "comma-separated subset of none,sonar,color,mser_sift,fused (and oracle: perfect "
+      .option("policies", "LIST",
+              "comma-separated subset of none,sonar,color,mser_sift,fused (and oracle: perfect "
               "obstacle knowledge, an upper bound)",
               "none,sonar,color,mser_sift,fused")
       .flag("quiet", "no progress on stderr")

@@ -60,8 +60,7 @@ void ObstacleOracle::update(TrackedObstacles& out) {
   dropped_total_ += out.dropped_measurements;
   out.dropped_total = dropped_total_;
   std::normal_distribution<double> unit_noise(0.0, 1.0);
-  const double position_std =
-      std::max(params.position_noise_m, params.min_reported_position_std_m);
+  const double position_std = std::max(params.position_noise_m, params.min_reported_position_std_m);
   const double velocity_std =
       std::max(params.velocity_noise_mps, params.min_reported_velocity_std_mps);
   for (const auto& [o, seen_s] : reported()) {
