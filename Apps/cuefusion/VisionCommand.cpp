@@ -11,9 +11,9 @@
 namespace cuefusion::app {
 namespace {
 
-/// The sigma option and K learned by `learn vision` (defaults when nothing is learned).
+/// The extractor learned by `learn vision` (defaults when nothing is learned).
 features::MserSiftParameters learnedMser(const std::filesystem::path& config) {
-  return vision::mserParameters("k_sqrt", vision::learnedK(config / "Learned"));
+  return vision::learnedMserSiftParameters(config / "Learned");
 }
 
 int runVisionTrain(const std::vector<std::string>& argv) {

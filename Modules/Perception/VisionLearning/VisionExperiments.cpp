@@ -53,13 +53,13 @@ bool learnedKnownPlaces(const std::filesystem::path& learned_dir) {
          node["mser_sift"]["known_place_votes"].as<bool>();
 }
 
-features::MserParameters learnedMserRegions(const std::filesystem::path& learned_dir) {
+features::MserSiftParameters learnedMserSiftParameters(const std::filesystem::path& learned_dir) {
   const auto file = learned_dir / "mser_sift_database.bin";
-  if (!std::filesystem::exists(file)) return {};
+  if (!std::filesystem::exists(file)) return mserParameters("k_sqrt", learnedK(learned_dir));
   const features::DescriptorDatabase database = features::DescriptorDatabase::load(file);
   features::MserSiftParameters p;
   cuefusion::ParameterReader::read(YAML::Load(database.extractor_yaml), file.string(), p);
-  return p.mser;
+  return p;
 }
 
 features::FernParameters learnedFernParameters(const std::filesystem::path& learned_dir) {
@@ -111,7 +111,7 @@ std::unique_ptr<Recognizer> ExperimentRun::loadLearned(Method method, int* thres
 std::unique_ptr<Recognizer> ExperimentRun::trainMser(const std::string& sigma_option, double k,
                                                      int* threshold) {
   auto recognizer = std::make_unique<SiftRecognizer>(
-      mserParameters(sigma_option, k, learnedMserRegions(learned_dir_)),
+      mserParameters(sigma_option, k, learnedMserSiftParameters(learned_dir_).mser),
       features::DatabaseTrainingParameters{});
   recognizer->train(labelledImages(training(), learnedKnownPlaces(learned_dir_)));
   // Tuned as `learn vision` does: match rule and threshold on the validation set.
@@ -133,8 +133,7 @@ Stat ExperimentRun::trainingTime(Method method, int images) {
   std::vector<double> ms;
   const int n = std::min<int>(images, static_cast<int>(set.size()));
   // The learned configurations, read once: the FERN one comes from loading its whole model.
-  const features::MserSiftParameters mser =
-      mserParameters("k_sqrt", learnedK(learned_dir_), learnedMserRegions(learned_dir_));
+  const features::MserSiftParameters mser = learnedMserSiftParameters(learned_dir_);
   const features::FernParameters fern =
       method == Method::fern ? learnedFernParameters(learned_dir_) : features::FernParameters{};
   // Alternate positives and negatives so a short run sees both kinds of image.

@@ -59,9 +59,9 @@ double learnedK(const std::filesystem::path& learned_dir);
 /// (vision_tuning.yaml mser_sift.known_place_votes; false when absent).
 bool learnedKnownPlaces(const std::filesystem::path& learned_dir);
 
-/// The MSER regions the learned MSER-SIFT database was built with (its extractor parameters),
-/// or the defaults when there is no database.
-features::MserParameters learnedMserRegions(const std::filesystem::path& learned_dir);
+/// The extractor the learned MSER-SIFT database was built with (its MSER regions, sigma option
+/// and K), or the defaults with the learned K when there is no database.
+features::MserSiftParameters learnedMserSiftParameters(const std::filesystem::path& learned_dir);
 
 /// The FERN configuration of the learned model (its training views included), or
 /// the defaults when there is no model.
