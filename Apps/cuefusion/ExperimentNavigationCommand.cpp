@@ -1,6 +1,7 @@
 // cuefusion experiment navigation: safety trials of the crossing scenario per obstacle
 // perception policy (none, sonar, colour, MSER-SIFT, fused). A policy is a provider selection
 // (Config/Scenarios/navigation-<policy>/modules.yaml), not a code path.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,6 +11,9 @@
 #include "Apps/Common/Command.h"
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Modeling/TrackedObstacles.h"
+#include "Representations/Perception/ColorObstaclePercept.h"
+#include "Representations/Perception/FeatureObstaclePercept.h"
+#include "Representations/Sensing/SonarObstaclePercept.h"
 #include "Representations/Motion/WalkRequest.h"
 #include "Representations/Sim2D/GroundTruth.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
@@ -29,6 +33,7 @@ struct Trial {
   double time_s = 0.0;  ///< to the goal (reached only)
   double min_clearance_m = 0.0;
   double first_collision_s = -1.0;                  ///< time of the first contact (collided only)
+  std::string first_partner;                        ///< what it touched first ("robot 3", "net")
   Eigen::Vector2d end_m = Eigen::Vector2d::Zero();  ///< where robot 0 was at the end
 };
 
@@ -59,8 +64,8 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   while (!sim.finished()) {
     sim.runCycle();
     if (trace && sim.cognition(robot.id) != nullptr && sim.cycle() % 3 == 0) {
-      // Robot 0 every 0.1 s: pose, walk request, tracks and the true obstacles within 2.5 m
-      // (robot frame).
+      // Robot 0 every 0.1 s: pose, walk request, tracks, percepts and the true obstacles within
+      // 2.5 m (robot frame).
       Blackboard& bb = sim.cognition(robot.id)->blackboard();
       const Pose2D pose = sim.robotPose(robot.id);
       const WalkRequest& w = bb.get<WalkRequest>();
@@ -71,8 +76,21 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
                    pose.translation_m.x(), pose.translation_m.y(), pose.rotation_rad, w.vx_mps,
                    w.vy_mps, w.omega_radps, head_yaw);
       for (const auto& o : bb.get<TrackedObstacles>().obstacles)
-        std::fprintf(stderr, " T%d(%.2f %.2f v %.2f %.2f u%d)", o.id, o.position_m.x(),
-                     o.position_m.y(), o.velocity_mps.x(), o.velocity_mps.y(), o.updates);
+        std::fprintf(stderr, " T%d(%.2f %.2f v %.2f %.2f u%d%s)", o.id, o.position_m.x(),
+                     o.position_m.y(), o.velocity_mps.x(), o.velocity_mps.y(), o.updates,
+                     o.temporally_corrected ? " eq4" : "");
+      std::fprintf(stderr, " |");
+      // This cycle's percepts as robot-frame points: colour (C), MSER-SIFT (M), sonar (S).
+      auto points = [](char scheme, const std::vector<ImageObstacle>& percepts) {
+        for (const auto& o : percepts)
+          std::fprintf(stderr, " %c(%.2f %.2f)", scheme, o.distance_m * std::cos(o.bearing_rad),
+                       o.distance_m * std::sin(o.bearing_rad));
+      };
+      points('C', bb.get<ColorObstaclePercept>().obstacles);
+      points('M', bb.get<FeatureObstaclePercept>().obstacles);
+      if (const auto& us = bb.get<SonarObstaclePercept>(); us.valid)
+        std::fprintf(stderr, " S(%.2f %.2f)", us.distance_m * std::cos(us.bearing_rad),
+                     us.distance_m * std::sin(us.bearing_rad));
       std::fprintf(stderr, " |");
       for (const auto& o : bb.get<GroundTruth>().obstacles)
         if (o.distance_m < 2.5)
@@ -89,7 +107,17 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   const sim2d::RobotRecord& record = sim.records().front();
   trial.collided = record.collisions() > 0;
   trial.min_clearance_m = record.min_clearance_m;
-  if (!record.contacts.empty()) trial.first_collision_s = record.contacts.front().time_s;
+  const auto first_collision =
+      std::find_if(record.contacts.begin(), record.contacts.end(), [](const auto& c) {
+        return c.partner.kind != sim2d::EntityKind::ball;  // as RobotRecord::collisions()
+      });
+  if (first_collision != record.contacts.end()) {
+    const sim2d::ContactEvent& first = *first_collision;
+    trial.first_collision_s = first.time_s;
+    trial.first_partner = sim2d::entityKindName(first.partner.kind);
+    if (first.partner.kind == sim2d::EntityKind::robot)
+      trial.first_partner += " " + std::to_string(first.partner.id);
+  }
   trial.end_m = sim.robotPose(robot.id).translation_m;
   return trial;
 }
@@ -113,7 +141,7 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
               "none,sonar,color,mser_sift,fused")
       .flag("quiet", "no progress on stderr")
       .flag("per-trial", "one line per trial on stderr (seed, outcome, end position)")
-      .flag("trace", "robot 0's pose, walk request, tracks and nearby truth every 0.1 s (stderr)");
+      .flag("trace", "robot 0's pose, walk request, tracks, percepts and nearby truth every 0.1 s (stderr)");
   if (!args.parse(argv)) return 0;
   const int trials = args.getInt("trials");
   const int first_seed = args.getInt("seed");
@@ -158,7 +186,10 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
             "%s\n",
             policy.c_str(), static_cast<unsigned long long>(seed), t.reached ? "goal" : "no goal",
             t.collided ? ", COLLISION" : "", t.min_clearance_m, t.end_m.x(), t.end_m.y(),
-            t.collided ? (" at " + std::to_string(t.first_collision_s) + " s").c_str() : "");
+            t.collided
+                ? (" at " + std::to_string(t.first_collision_s) + " s with " + t.first_partner)
+                      .c_str()
+                : "");
       else if (progress)
         std::fprintf(stderr, "\rnavigation %-9s trial %d/%d", policy.c_str(), i + 1, trials);
     }

@@ -1,6 +1,7 @@
 // PotentialFieldWalker on constructed inputs and in a closed loop on a kinematic robot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -491,6 +492,35 @@ TEST(PotentialFieldWalker, CarpetEdgeIsAnObstacle) {
   const double edge = 3.7;
   EXPECT_LT(run(edge), edge - Harness().walker.parameters().robot_radius_m);
   EXPECT_GT(run(0.0), edge - 0.05);  // without the edge it walks (nearly) onto it
+}
+
+TEST(PotentialFieldWalker, GoalPostsAndNetsAreObstacles) {
+  // A target on the right goal's net side, straight past its post at (4.5, -0.75): with the
+  // goals known the robot keeps off the post and the net; without them it walks through both.
+  auto run = [](double goal_line_half_x) {
+    Harness h;
+    PotentialFieldParameters p = h.walker.parameters();
+    p.goal_line_half_x_m = goal_line_half_x;
+    h.walker.setParameters(p);
+    h.pose.pose = {{3.7, -0.75}, 0.0};
+    h.target(4.75, -0.75);
+    const LoopResult r = simulate(h, {}, 20.0, 0.02);
+    double nearest_post = 1e9;
+    double nearest_net = 1e9;  // to the net's side from the post to (5.0, -0.75)
+    for (const auto& q : r.path) {
+      nearest_post = std::min(nearest_post, (q - Eigen::Vector2d(4.5, -0.75)).norm());
+      const Eigen::Vector2d on_net(std::clamp(q.x(), 4.5, 5.0), -0.75);
+      nearest_net = std::min(nearest_net, (q - on_net).norm());
+    }
+    return std::pair{nearest_post, nearest_net};
+  };
+  const double radius = Harness().walker.parameters().robot_radius_m;
+  const auto [with_post, with_net] = run(4.5);
+  EXPECT_GT(with_post, radius + 0.05);  // + the post's radius
+  EXPECT_GT(with_net, radius);
+  const auto [without_post, without_net] = run(0.0);
+  EXPECT_LT(without_post, radius + 0.05);
+  EXPECT_LT(without_net, radius);
 }
 
 TEST(PotentialFieldWalker, DeterministicForSameInputs) {

@@ -32,6 +32,11 @@ class PotentialFieldWalker : public Module<PotentialFieldParameters> {
  private:
   /// Appends the carpet edges near the robot as still obstacles (ids -1 to -4).
   void addBoundary();
+  /// Appends the goal posts and net sides near the robot as still obstacles (ids -5 to -14).
+  void addGoals();
+  /// A still obstacle (robot-sized, as every field obstacle) whose edge nearest the robot is
+  /// `surface` (field frame).
+  void addStillSurface(int id, const Eigen::Vector2d& surface);
 
   PotentialFieldNavigator navigator_;
   NavigationStep last_step_;
