@@ -76,9 +76,11 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
                    pose.translation_m.x(), pose.translation_m.y(), pose.rotation_rad, w.vx_mps,
                    w.vy_mps, w.omega_radps, head_yaw);
       for (const auto& o : bb.get<TrackedObstacles>().obstacles)
-        std::fprintf(stderr, " T%d(%.2f %.2f v %.2f %.2f u%d%s)", o.id, o.position_m.x(),
-                     o.position_m.y(), o.velocity_mps.x(), o.velocity_mps.y(), o.updates,
-                     o.temporally_corrected ? " eq4" : "");
+        std::fprintf(stderr, " T%d(%.2f %.2f v %.2f %.2f u%d s %.2f %.2f a %.1f m%u%s)", o.id,
+                     o.position_m.x(), o.position_m.y(), o.velocity_mps.x(), o.velocity_mps.y(),
+                     o.updates, std::sqrt(o.position_covariance.trace() / 2.0),
+                     std::sqrt(o.velocity_covariance.trace() / 2.0), sim.time_s() - o.last_seen_s,
+                     o.schemes, o.temporally_corrected ? " eq4" : "");
       std::fprintf(stderr, " |");
       // This cycle's percepts as robot-frame points: colour (C), MSER-SIFT (M), sonar (S).
       auto points = [](char scheme, const std::vector<ImageObstacle>& percepts) {
