@@ -11,10 +11,10 @@
 #include "Apps/Common/Command.h"
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Modeling/TrackedObstacles.h"
+#include "Representations/Motion/WalkRequest.h"
 #include "Representations/Perception/ColorObstaclePercept.h"
 #include "Representations/Perception/FeatureObstaclePercept.h"
 #include "Representations/Sensing/SonarObstaclePercept.h"
-#include "Representations/Motion/WalkRequest.h"
 #include "Representations/Sim2D/GroundTruth.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
 #include "Sim2D/Simulator.h"
@@ -143,7 +143,8 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
               "none,sonar,color,mser_sift,fused")
       .flag("quiet", "no progress on stderr")
       .flag("per-trial", "one line per trial on stderr (seed, outcome, end position)")
-      .flag("trace", "robot 0's pose, walk request, tracks, percepts and nearby truth every 0.1 s (stderr)");
+      .flag("trace",
+            "robot 0's pose, walk request, tracks, percepts and nearby truth every 0.1 s (stderr)");
   if (!args.parse(argv)) return 0;
   const int trials = args.getInt("trials");
   const int first_seed = args.getInt("seed");

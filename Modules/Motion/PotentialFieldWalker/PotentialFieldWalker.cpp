@@ -43,19 +43,18 @@ void PotentialFieldWalker::addStillSurface(int id, const Eigen::Vector2d& surfac
   if (distance >= params.boundary_influence_m) return;
   // Inside a post or on a net the direction is undefined: push along +x of the robot.
   const Eigen::Vector2d direction =
-      distance > 1e-6 ? Eigen::Vector2d(away / distance)
-                      : Eigen::Vector2d(Eigen::Rotation2Dd(pose->pose.rotation_rad) *
-                                        Eigen::Vector2d::UnitX());
+      distance > 1e-6
+          ? Eigen::Vector2d(away / distance)
+          : Eigen::Vector2d(Eigen::Rotation2Dd(pose->pose.rotation_rad) * Eigen::Vector2d::UnitX());
   FieldObstacle o;
   o.id = id;
-  o.position_m =
-      inverseTransformPoint(pose->pose, surface + direction * params.obstacle_radius_m);
+  o.position_m = inverseTransformPoint(pose->pose, surface + direction * params.obstacle_radius_m);
   field_obstacles_.push_back(o);
 }
 
 void PotentialFieldWalker::addGoals() {
-  if (params.goal_line_half_x_m <= 0.0 || !pose->valid ||
-      !pose->pose.translation_m.allFinite() || !std::isfinite(pose->pose.rotation_rad))
+  if (params.goal_line_half_x_m <= 0.0 || !pose->valid || !pose->pose.translation_m.allFinite() ||
+      !std::isfinite(pose->pose.rotation_rad))
     return;
   const Eigen::Vector2d robot = pose->pose.translation_m;
   const double gx = params.goal_line_half_x_m;
