@@ -35,5 +35,28 @@ TEST_P(CrossingOracle, ReachesGoalWithoutCollision) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, CrossingOracle, ::testing::Values(1, 2, 3, 4, 5));
 
+class DenseWithPerfectKnowledge : public ::testing::TestWithParam<int> {};
+
+// The walker and head of the fused policy on ObstacleOracle's perfect obstacle knowledge
+// (policy `oracle`) in crossing-dense, the navigation experiment's default scene: what
+// perception would have to give for zero collisions. Seeds 1-5 as above; over 300 seeds it
+// touches a walker in about 1 % (docs/results-navigation.md, Session 5).
+TEST_P(DenseWithPerfectKnowledge, DoesNotTouchAnything) {
+  const auto root = defaultConfigRoot();
+  const auto location = sim2d::resolveScenario(root, "crossing-dense");
+  sim2d::SimulatorOptions options;
+  options.config_root = root;
+  options.config_scenario = "navigation-oracle";
+  options.seed = static_cast<std::uint64_t>(GetParam());
+  sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
+  ASSERT_NE(sim.cognition(0), nullptr);
+  sim.run();
+  const auto& record = sim.records().front();
+  EXPECT_EQ(record.collisions(), 0) << "seed " << GetParam();
+  EXPECT_GT(record.min_clearance_m, 0.0) << "seed " << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, DenseWithPerfectKnowledge, ::testing::Values(1, 2, 3, 4, 5));
+
 }  // namespace
 }  // namespace cuefusion
