@@ -101,8 +101,10 @@ std::optional<HeadScanState> HeadScan::next() {
   const TrackedObstacle* nearest = nearestObstacle();
   const double distance = nearest != nullptr ? nearest->position_m.norm() : 1e9;
   const double now = world_.frame->time_s;
-  const bool glance_due =
-      params_.glance_interval_s > 0.0 && now - last_glance_s_ >= params_.glance_interval_s;
+  const bool crowded =
+      params_.crowded_glance_interval_s > 0.0 && distance < params_.crowded_distance_m;
+  const double interval = crowded ? params_.crowded_glance_interval_s : params_.glance_interval_s;
+  const bool glance_due = interval > 0.0 && now - last_glance_s_ >= interval;
   switch (state()) {
     case HeadScanState::sweep:
       if (glance_due) return HeadScanState::glance;

@@ -25,6 +25,11 @@ struct HeadScanParameters {
   /// glance_yaw_rad for glance_hold_s: walkers beside and behind are outside the camera and
   /// the sonar cones otherwise.
   double glance_interval_s = 0.0;
+  /// While an obstacle is nearer than crowded_distance_m, glance this often instead (0: as
+  /// glance_interval_s): walkers near the robot need to be seen again before their tracks
+  /// have drifted, far ones do not.
+  double crowded_glance_interval_s = 0.0;
+  double crowded_distance_m = 1.5;
   double glance_yaw_rad = 1.8;
   double glance_hold_s = 0.3;
   /// A near track whose own predicted path (constant velocity, within threat_horizon_s; 0:
@@ -49,6 +54,8 @@ struct HeadScanParameters {
     v("refresh_after_s", refresh_after_s);
     v("min_target_s", min_target_s);
     v("glance_interval_s", glance_interval_s);
+    v("crowded_glance_interval_s", crowded_glance_interval_s);
+    v("crowded_distance_m", crowded_distance_m);
     v("glance_yaw_rad", glance_yaw_rad);
     v("glance_hold_s", glance_hold_s);
     v("threat_horizon_s", threat_horizon_s);

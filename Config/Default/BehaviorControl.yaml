@@ -17,6 +17,8 @@ head_scan:
   refresh_after_s: 0.5  # a near track unseen this long is looked at (the stalest per metre first)
   min_target_s: 0.3  # keep looking at one track at least this long
   glance_interval_s: 0.0  # look to a side (alternating) this often; 0: never (navigation scenes: 1.5)
+  crowded_glance_interval_s: 0.0  # while an obstacle is nearer than crowded_distance_m; 0: as glance_interval_s (navigation scenes: 1.0)
+  crowded_distance_m: 1.5
   glance_yaw_rad: 1.8
   glance_hold_s: 0.3
   threat_horizon_s: 2.0  # a near track whose own path comes within threat_distance_m in this time is looked at first; 0: off

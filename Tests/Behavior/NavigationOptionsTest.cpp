@@ -155,6 +155,35 @@ TEST(HeadScan, GlancesToEitherSideInTurn) {
   }
 }
 
+TEST(HeadScan, GlancesMoreOftenWhileAnObstacleIsNear) {
+  // Glances every 3 s, or every 0.5 s while something is nearer than crowded_distance_m.
+  auto glances_in_12_s = [](double obstacle_distance_m) {
+    Harness h({{5.0, 0.0}}, 3.0);
+    BehaviorControlParameters p = h.behavior.parameters();
+    p.head_scan.crowded_glance_interval_s = 0.5;
+    p.head_scan.crowded_distance_m = 1.5;
+    h.behavior.setParameters(p);
+    TrackedObstacle o;
+    o.id = 1;
+    o.confirmed = true;
+    o.position_m = {0.0, obstacle_distance_m};  // beside the robot
+    h.tracked.obstacles = {o};
+    int glances = 0;
+    bool in_glance = false;
+    for (int i = 0; i < 360; ++i) {
+      h.run();
+      const bool glancing = h.stateOf("HeadScan") == "glance";
+      if (glancing && !in_glance) ++glances;
+      in_glance = glancing;
+    }
+    return glances;
+  };
+  // A glance lasts 1.8 / 2 + 0.3 = 1.2 s (default head speed): near, one starts every 1.7 s
+  // from 0.5 s (7 in 12 s); far, every 4.2 s from 3 s (3).
+  EXPECT_EQ(glances_in_12_s(1.0), 7);
+  EXPECT_EQ(glances_in_12_s(2.5), 3);
+}
+
 TEST(HeadScan, LooksAtTheNearTrackUnseenLongest) {
   Harness h({{3.0, 0.0}});
   TrackedObstacle seen;
