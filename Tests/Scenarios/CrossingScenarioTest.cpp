@@ -3,12 +3,29 @@
 // vision percepts, simulated sonar) and must reach its goal without any collision.
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <string>
+
 #include "Framework/ConfigPaths.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
 #include "Sim2D/Simulator.h"
 
 namespace cuefusion {
 namespace {
+
+/// Runs a committed scenario file for its whole duration with one config scenario's modules.
+std::unique_ptr<sim2d::Simulator> runScenario(const std::string& scenario,
+                                              const std::string& config_scenario, int seed) {
+  const auto root = defaultConfigRoot();
+  const auto location = sim2d::resolveScenario(root, scenario);
+  sim2d::SimulatorOptions options;
+  options.config_root = root;
+  options.config_scenario = config_scenario.empty() ? location.config_scenario : config_scenario;
+  options.seed = static_cast<std::uint64_t>(seed);
+  auto sim = std::make_unique<sim2d::Simulator>(sim2d::loadScenarioFile(location.file), options);
+  if (sim->cognition(0) != nullptr) sim->run();
+  return sim;
+}
 
 class CrossingOracle : public ::testing::TestWithParam<int> {};
 
@@ -17,18 +34,11 @@ class CrossingOracle : public ::testing::TestWithParam<int> {};
 // (minimum clearances 0.44 / 0.09 / 0.05 / 0.37 / 0.06 m; about 0.2 s of CPU for the five); the
 // 100-trial rates in docs/results-navigation.md say how often other seeds fail.
 TEST_P(CrossingOracle, ReachesGoalWithoutCollision) {
-  const auto root = defaultConfigRoot();
-  const auto location = sim2d::resolveScenario(root, "crossing-oracle");
-  sim2d::SimulatorOptions options;
-  options.config_root = root;
-  options.config_scenario = location.config_scenario;
-  options.seed = static_cast<std::uint64_t>(GetParam());
-  sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
-  ASSERT_NE(sim.cognition(0), nullptr);
-  sim.run();
-  for (const auto& p : sim.evaluatePredicates())
+  const auto sim = runScenario("crossing-oracle", "", GetParam());
+  ASSERT_NE(sim->cognition(0), nullptr);
+  for (const auto& p : sim->evaluatePredicates())
     EXPECT_TRUE(p.passed) << "seed " << GetParam() << ": " << p.predicate.type << ": " << p.detail;
-  const auto& record = sim.records().front();
+  const auto& record = sim->records().front();
   EXPECT_EQ(record.collisions(), 0);
   EXPECT_GT(record.min_clearance_m, 0.0);
 }
@@ -42,16 +52,9 @@ class DenseWithPerfectKnowledge : public ::testing::TestWithParam<int> {};
 // perception would have to give for zero collisions. Seeds 1-5 as above; over 300 seeds it
 // touches a walker in about 1 % (docs/results-navigation.md, Session 5).
 TEST_P(DenseWithPerfectKnowledge, DoesNotTouchAnything) {
-  const auto root = defaultConfigRoot();
-  const auto location = sim2d::resolveScenario(root, "crossing-dense");
-  sim2d::SimulatorOptions options;
-  options.config_root = root;
-  options.config_scenario = "navigation-oracle";
-  options.seed = static_cast<std::uint64_t>(GetParam());
-  sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
-  ASSERT_NE(sim.cognition(0), nullptr);
-  sim.run();
-  const auto& record = sim.records().front();
+  const auto sim = runScenario("crossing-dense", "navigation-oracle", GetParam());
+  ASSERT_NE(sim->cognition(0), nullptr);
+  const auto& record = sim->records().front();
   EXPECT_EQ(record.collisions(), 0) << "seed " << GetParam();
   EXPECT_GT(record.min_clearance_m, 0.0) << "seed " << GetParam();
 }
