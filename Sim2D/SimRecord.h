@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -25,11 +26,18 @@ struct RobotRecord {
   std::vector<ContactEvent> contacts;        ///< every contact start, with time and partner
   std::vector<TrajectorySample> trajectory;  ///< one sample per cognition cycle
 
+  /// A contact with anything but the ball is a collision.
+  [[nodiscard]] static bool isCollision(const ContactEvent& c) {
+    return c.partner.kind != EntityKind::ball;
+  }
   /// Contact starts with anything but the ball (the collision count).
   [[nodiscard]] int collisions() const {
-    int n = 0;
-    for (const auto& c : contacts) n += c.partner.kind != EntityKind::ball ? 1 : 0;
-    return n;
+    return static_cast<int>(std::count_if(contacts.begin(), contacts.end(), isCollision));
+  }
+  /// The first collision, or nullptr when there was none.
+  [[nodiscard]] const ContactEvent* firstCollision() const {
+    const auto it = std::find_if(contacts.begin(), contacts.end(), isCollision);
+    return it != contacts.end() ? &*it : nullptr;
   }
   [[nodiscard]] int ballContacts() const {
     return static_cast<int>(contacts.size()) - collisions();

@@ -109,16 +109,11 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   const sim2d::RobotRecord& record = sim.records().front();
   trial.collided = record.collisions() > 0;
   trial.min_clearance_m = record.min_clearance_m;
-  const auto first_collision =
-      std::find_if(record.contacts.begin(), record.contacts.end(), [](const auto& c) {
-        return c.partner.kind != sim2d::EntityKind::ball;  // as RobotRecord::collisions()
-      });
-  if (first_collision != record.contacts.end()) {
-    const sim2d::ContactEvent& first = *first_collision;
-    trial.first_collision_s = first.time_s;
-    trial.first_partner = sim2d::entityKindName(first.partner.kind);
-    if (first.partner.kind == sim2d::EntityKind::robot)
-      trial.first_partner += " " + std::to_string(first.partner.id);
+  if (const sim2d::ContactEvent* first = record.firstCollision()) {
+    trial.first_collision_s = first->time_s;
+    trial.first_partner = sim2d::entityKindName(first->partner.kind);
+    if (first->partner.kind == sim2d::EntityKind::robot)
+      trial.first_partner += " " + std::to_string(first->partner.id);
   }
   trial.end_m = sim.robotPose(robot.id).translation_m;
   return trial;
