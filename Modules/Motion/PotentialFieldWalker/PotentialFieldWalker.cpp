@@ -12,25 +12,14 @@ void PotentialFieldWalker::addBoundary() {
   if (!pose->valid || !pose->pose.translation_m.allFinite() ||
       !std::isfinite(pose->pose.rotation_rad))
     return;
-  const Eigen::Vector2d p = pose->pose.translation_m;
-  const double r = params.obstacle_radius_m;
   int id = -1;
   for (int axis = 0; axis < 2; ++axis) {
     const double half = axis == 0 ? params.boundary_half_x_m : params.boundary_half_y_m;
-    if (half <= 0.0) {
-      id -= 2;
-      continue;
-    }
     for (double sign : {1.0, -1.0}) {
-      const double gap = half - sign * p[axis];  // robot centre to the edge
-      if (gap < params.boundary_influence_m) {
-        Eigen::Vector2d point = p;
-        point[axis] = sign * (half + r);  // a still obstacle just beyond the edge
-        FieldObstacle o;
-        o.id = id;
-        o.position_m = inverseTransformPoint(pose->pose, point);
-        field_obstacles_.push_back(o);
-      }
+      // The edge's point nearest the robot.
+      Eigen::Vector2d edge = pose->pose.translation_m;
+      edge[axis] = sign * half;
+      if (half > 0.0) addStillSurface(id, edge);
       --id;
     }
   }
