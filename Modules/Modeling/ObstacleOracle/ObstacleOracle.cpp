@@ -15,18 +15,22 @@ void ObstacleOracle::start(const ModuleContext& context) {
   rng_.seed(seq);
 }
 
+bool ObstacleOracle::reportable(const GroundTruthObstacle& o) const {
+  return o.position_m.allFinite() && o.velocity_mps.allFinite() && o.distance_m <= params.range_m;
+}
+
 std::vector<ObstacleOracle::Recalled> ObstacleOracle::reported() {
   const double now = frame->time_s;
   std::vector<Recalled> out;
   if (params.memory_s <= 0.0) {
-    for (const GroundTruthObstacle& o : truth->obstacles) out.push_back({o, now});
+    for (const GroundTruthObstacle& o : truth->obstacles)
+      if (reportable(o)) out.push_back({o, now});
     return out;
   }
   const Pose2D& robot = truth->robot_pose;
   for (const GroundTruthObstacle& o : truth->obstacles) {
-    if (!o.position_m.allFinite() || !o.velocity_mps.allFinite() || o.distance_m > params.range_m)
-      continue;
-    if (std::abs(normalizeAngle(o.bearing_rad - joints->head_yaw_rad)) > params.camera_half_fov_rad)
+    if (!reportable(o) ||
+        std::abs(normalizeAngle(o.bearing_rad - joints->head_yaw_rad)) > params.camera_half_fov_rad)
       continue;
     const Eigen::Rotation2Dd to_field(robot.rotation_rad);
     sightings_[o.id] = {transformPoint(robot, o.position_m), to_field * o.velocity_mps, now};
@@ -43,7 +47,7 @@ std::vector<ObstacleOracle::Recalled> ObstacleOracle::reported() {
     o.velocity_mps = Eigen::Rotation2Dd(-robot.rotation_rad) * s.velocity_mps;
     o.distance_m = o.position_m.norm();
     o.bearing_rad = std::atan2(o.position_m.y(), o.position_m.x());
-    out.push_back({o, s.time_s});
+    if (reportable(o)) out.push_back({o, s.time_s});  // it may have walked out of range
     ++it;
   }
   return out;
@@ -67,8 +71,6 @@ void ObstacleOracle::update(TrackedObstacles& out) {
     // Draw all four every time so the stream does not depend on which noise is zero.
     const Eigen::Vector2d position_error(unit_noise(rng_), unit_noise(rng_));
     const Eigen::Vector2d velocity_error(unit_noise(rng_), unit_noise(rng_));
-    if (!o.position_m.allFinite() || !o.velocity_mps.allFinite() || o.distance_m > params.range_m)
-      continue;
     TrackedObstacle t;
     t.id = o.id;
     t.position_m = o.position_m + params.position_noise_m * position_error;

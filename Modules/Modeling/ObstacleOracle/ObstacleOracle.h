@@ -66,8 +66,10 @@ class ObstacleOracle : public Module<ObstacleOracleParameters> {
     GroundTruthObstacle obstacle;
     double seen_s = 0.0;
   };
-  /// What is reported: every obstacle now (memory_s 0), or those seen in the last memory_s,
-  /// predicted since.
+  /// Finite and within range_m.
+  [[nodiscard]] bool reportable(const GroundTruthObstacle& o) const;
+  /// What is reported: every reportable obstacle now (memory_s 0), or those seen in the last
+  /// memory_s, predicted since and still within range.
   std::vector<Recalled> reported();
 
   std::map<int, Sighting> sightings_;
