@@ -22,6 +22,7 @@ endfunction()
 
 cuefusion_test(test_framework Framework cuefusion_framework)
 cuefusion_test(test_config Config "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_app_common>")
+cuefusion_test(test_apps Apps "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_app_common>")
 cuefusion_test(test_sim2d Sim2D cuefusion_all)
 cuefusion_test(test_perception Perception "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_perception>" cuefusion_sim2d)
 cuefusion_test(test_sensing Sensing "$<LINK_LIBRARY:WHOLE_ARCHIVE,cuefusion_sensing>")

@@ -9,6 +9,7 @@
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
+#include "Apps/Common/TrackingQuality.h"
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Modeling/TrackedObstacles.h"
 #include "Representations/Motion/WalkRequest.h"
@@ -52,7 +53,8 @@ nlohmann::json stat(const std::vector<double>& values) {
 
 /// Runs robot 0 through the scenario until it is inside its target zone or time is up.
 Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::path& root,
-               const std::string& policy, std::uint64_t seed, bool trace) {
+               const std::string& policy, std::uint64_t seed, bool trace,
+               TrackingQuality& tracking) {
   sim2d::SimulatorOptions options;
   options.config_root = root;
   options.config_scenario = "navigation-" + policy;
@@ -63,6 +65,10 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   Trial trial;
   while (!sim.finished()) {
     sim.runCycle();
+    if (Cognition* cognition = sim.cognition(robot.id); cognition != nullptr) {
+      Blackboard& bb = cognition->blackboard();
+      tracking.add(bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
+    }
     if (trace && sim.cognition(robot.id) != nullptr && sim.cycle() % 3 == 0) {
       // Robot 0 every 0.1 s: pose, walk request, tracks, percepts and the true obstacles within
       // 2.5 m (robot frame).
@@ -170,9 +176,10 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   const bool progress = !args.has("quiet");
   for (const auto& policy : policies) {
     std::vector<double> collided, reached, times, clearances;
+    TrackingQuality tracking;
     for (int i = 0; i < trials; ++i) {
       const auto seed = static_cast<std::uint64_t>(first_seed) + static_cast<std::uint64_t>(i);
-      const Trial t = runTrial(scenario, root, policy, seed, args.has("trace"));
+      const Trial t = runTrial(scenario, root, policy, seed, args.has("trace"), tracking);
       collided.push_back(t.collided ? 1.0 : 0.0);
       reached.push_back(t.reached ? 1.0 : 0.0);
       if (t.reached) times.push_back(t.time_s);
@@ -195,7 +202,8 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
     result["policies"][policy] = {{"collision_rate", stat(collided)},
                                   {"goal_rate", stat(reached)},
                                   {"mean_time_s", stat(times)},
-                                  {"min_clearance_m", stat(clearances)}};
+                                  {"min_clearance_m", stat(clearances)},
+                                  {"tracking", tracking.summary()}};
   }
   if (args.has("json")) {
     std::cout << result.dump(2) << "\n";
@@ -221,6 +229,17 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
     std::printf("%-10s %s %s %s %s\n", policy.c_str(), cell(p["collision_rate"], 16).c_str(),
                 cell(p["goal_rate"], 16).c_str(), cell(p["mean_time_s"], 18).c_str(),
                 cell(p["min_clearance_m"], 20).c_str());
+  }
+  std::printf("tracking of the true robots within 1.2 m (policies with TrackedObstacles):\n");
+  for (const auto& policy : policies) {
+    const auto& t = result["policies"][policy]["tracking"];
+    if (t["position_error_m"].is_null()) continue;
+    std::printf(
+        "%-10s missed %.1f %%, position error %.3f m, velocity error %.3f m/s, NEES %.1f (2 "
+        "if consistent), phantoms %.3f per cycle\n",
+        policy.c_str(), 100.0 * t["missed_fraction"].get<double>(),
+        t["position_error_m"].get<double>(), t["velocity_error_mps"].get<double>(),
+        t["position_nees"].get<double>(), t["phantoms_per_cycle"].get<double>());
   }
   std::printf(
       "paper (§4.3, qualitative): with all cues fused the robot reaches its goal without "

@@ -1,0 +1,44 @@
+// Tracking quality of a robot's TrackedObstacles against the simulator's truth, accumulated
+// over a run: what the walker is given near the robot, where a wrong estimate costs a contact.
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include "Representations/Modeling/TrackedObstacles.h"
+#include "Representations/Sim2D/GroundTruth.h"
+
+namespace cuefusion::app {
+
+/// Where an obstacle counts as near, and when a track is that obstacle.
+struct TrackingQualityOptions {
+  double near_m = 1.2;           ///< true robots with centres nearer than this are scored
+  double match_m = 0.35;         ///< a confirmed track this close is the obstacle's track
+  double phantom_clear_m = 0.5;  ///< a near confirmed track with no truth this close: phantom
+};
+
+/// Sums of per-cycle tracking errors for near obstacles (robots only; static obstacles are
+/// not tracked by the walker's sensors in the navigation scenes).
+class TrackingQuality {
+ public:
+  explicit TrackingQuality(TrackingQualityOptions options = {}) : options_(options) {}
+
+  /// Scores one cycle.
+  void add(const TrackedObstacles& tracks, const GroundTruth& truth);
+  /// Adds another accumulator's sums (trials of one policy).
+  void merge(const TrackingQuality& other);
+  /// {"near_obstacle_cycles", "missed_fraction", "position_error_m", "velocity_error_mps",
+  ///  "position_nees", "phantoms_per_cycle"}; errors are means over matched cycles.
+  [[nodiscard]] nlohmann::json summary() const;
+
+ private:
+  TrackingQualityOptions options_;
+  long cycles_ = 0;
+  long near_ = 0;
+  long missed_ = 0;
+  long matched_ = 0;
+  double position_error_sum_ = 0.0;
+  double velocity_error_sum_ = 0.0;
+  double nees_sum_ = 0.0;
+  long phantoms_ = 0;
+};
+
+}  // namespace cuefusion::app
