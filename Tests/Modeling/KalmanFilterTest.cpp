@@ -1,6 +1,8 @@
 // ObstacleKalmanFilter predict and update against hand-computed values.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <numbers>
 
 #include "Modules/Modeling/Tracking/ObstacleKalmanFilter.h"
@@ -67,6 +69,25 @@ TEST(ObstacleKalmanFilter, MahalanobisDistance) {
   ObstacleKalmanFilter f({0.0, 0.0}, Eigen::Matrix2d::Identity(), 0.0);
   // S = 2 I; innovation (2, 0) -> 4 / 2 = 2.
   EXPECT_NEAR(f.mahalanobisSquared({2.0, 0.0}, Eigen::Matrix2d::Identity()), 2.0, 1e-12);
+}
+
+TEST(ObstacleKalmanFilter, RangeUpdateMovesAlongTheLineOfSightOnly) {
+  // At (1, 0) with 0.1 m std per axis; a range of 0.9 with 0.1 m std: H = (1, 0, 0, 0),
+  // S = 0.02, gain 0.5 -> x = 0.95, var(x) halves, y and its variance stay.
+  ObstacleKalmanFilter f({1.0, 0.0}, Eigen::Matrix2d::Identity() * 0.01, 0.1);
+  EXPECT_NEAR(f.rangeMahalanobisSquared(0.9, 0.01), 0.5, 1e-12);  // 0.01 / 0.02
+  f.updateRange(0.9, 0.01);
+  EXPECT_NEAR(f.position().x(), 0.95, 1e-12);
+  EXPECT_NEAR(f.position().y(), 0.0, 1e-12);
+  EXPECT_NEAR(f.positionCovariance()(0, 0), 0.005, 1e-12);
+  EXPECT_NEAR(f.positionCovariance()(1, 1), 0.01, 1e-12);
+}
+
+TEST(ObstacleKalmanFilter, RangeUpdateOffAxisKeepsTheBearing) {
+  ObstacleKalmanFilter f({0.6, 0.8}, Eigen::Matrix2d::Identity() * 0.01, 0.1);
+  f.updateRange(0.8, 0.01);
+  EXPECT_NEAR(f.position().norm(), 0.9, 1e-9);
+  EXPECT_NEAR(std::atan2(f.position().y(), f.position().x()), std::atan2(0.8, 0.6), 1e-9);
 }
 
 }  // namespace

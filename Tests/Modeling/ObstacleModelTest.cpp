@@ -103,6 +103,39 @@ TEST(ObstacleModel, SonarOnlyObstacleIsOnTheConeAxisWithWideTangentialUncertaint
             20.0 * radial.dot(o.position_covariance * radial));
 }
 
+TEST(ObstacleModel, SonarEchoUpdatesOnlyTheRangeOfTheTrackInItsCone) {
+  // VC saw a robot at 1.2 m, bearing 0.65 (inside the left cone, off its 0.436 axis); then only
+  // the left sonar echoes, as if the robot came 0.15 m nearer. The range follows the echo and
+  // the bearing stays; a position at the cone axis would have pulled the bearing there.
+  auto run = [](bool range_update) {
+    Harness h;
+    ObstacleModelParameters p;
+    p.sonar_range_update = range_update;
+    h.model.setParameters(p);
+    for (int i = 0; i < 10; ++i) {
+      h.color.obstacles.push_back(Harness::seen(1.2, 0.65));
+      h.cycle();
+    }
+    for (int i = 0; i < 30; ++i) {
+      h.sonar.valid = true;
+      h.sonar.distance_m = 1.05;  // the paper's default US model has no bias
+      h.sonar.side = SonarObstaclePercept::Side::left;
+      h.sonar.bearing_rad = 0.4363;
+      h.sonar.left_free_m = 1.05;
+      h.sonar.right_free_m = 1.5;
+      h.cycle();
+    }
+    return h.out.obstacles;
+  };
+  const auto ranged = run(true);
+  ASSERT_EQ(ranged.size(), 1U);
+  EXPECT_NEAR(ranged[0].distance_m, 1.05, 0.02);
+  EXPECT_NEAR(ranged[0].bearing_rad, 0.65, 0.03);
+  const auto axis = run(false);
+  ASSERT_EQ(axis.size(), 1U);
+  EXPECT_LT(axis[0].bearing_rad, 0.6);
+}
+
 TEST(ObstacleModel, CameraMeasurementInSonarFreeSpaceIsDroppedAndCounted) {
   // VC claims a robot 0.4 m ahead-left where the left sonar reads nothing within its range:
   // a false detection (the sonar is the trusted near sensor). Beyond the trusted free range,
@@ -204,6 +237,31 @@ TEST(ObstacleModel, StaleTracksAreRemoved) {
   EXPECT_EQ(h.out.obstacles.size(), 1U) << "kept while younger than stale_time_s";
   for (int i = 0; i < 4; ++i) h.cycle();
   EXPECT_TRUE(h.out.obstacles.empty());
+}
+
+TEST(ObstacleModel, TrackOutOfViewIsKeptWhenTheHeadReturnsToIt) {
+  // An obstacle beside the robot, beyond the sonar: the head looks away for longer than
+  // stale_time_s but shorter than unobserved_stale_time_s, then back, and sees it again. Out
+  // of view is not missed: the same track goes on.
+  Harness h;
+  ObstacleModelParameters p;
+  p.stale_time_s = 0.5;
+  p.unobserved_stale_time_s = 1.5;
+  h.model.setParameters(p);
+  for (int i = 0; i < 10; ++i) {
+    h.features.obstacles.push_back(Harness::seen(2.0, 0.1));
+    h.cycle();
+  }
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  const int id = h.out.obstacles[0].id;
+  h.joints.head_yaw_rad = 1.5;
+  for (int i = 0; i < 30; ++i) h.cycle();  // 1 s away
+  h.joints.head_yaw_rad = 0.0;
+  h.features.obstacles.push_back(Harness::seen(2.0, 0.1));
+  h.cycle();
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  EXPECT_EQ(h.out.obstacles[0].id, id);
+  EXPECT_EQ(h.out.obstacles[0].updates, 11);
 }
 
 TEST(ObstacleModel, BadMeasurementsAreDroppedAndCounted) {

@@ -96,6 +96,12 @@ Eigen::Matrix2d ObstacleModel::measurementCovariance(const FusedMeasurement& m, 
   return polarCovariance(m.bearing_rad, radial_std + inflation, tangential + inflation);
 }
 
+double ObstacleModel::rangeVariance(const FusedMeasurement& m) const {
+  const double std = params.abs_error_to_std * m.distance_error_m +
+                     params.robot_velocity_inflation_s * robot_speed_mps_;
+  return std * std;
+}
+
 ObstacleModel::CueVelocity ObstacleModel::cueVelocity(const Track& track) const {
   CueVelocity cue;
   cue.std_mps = params.assumed_velocity_std_mps;
@@ -339,14 +345,6 @@ void ObstacleModel::update(TrackedObstacles& out) {
            now - track.bearings.front().time_s > params.temporal_history_s)
       track.bearings.pop_front();
   }
-  // Tracks the sensors should see are dropped when unseen for stale_time_s; those outside
-  // every sensor's view (the head looks elsewhere) are predicted for unobserved_stale_time_s.
-  std::erase_if(tracks_, [&](const Track& t) {
-    const double unseen = now - t.last_seen_s;
-    if (unseen > params.unobserved_stale_time_s) return true;
-    if (t.updates < params.confirmed_updates && unseen > params.tentative_stale_time_s) return true;
-    return unseen > params.stale_time_s && observable(t.filter.position());
-  });
 
   // 2. This frame's measurements, grouped and fused (Eq. 3).
   int dropped = 0;
@@ -364,7 +362,20 @@ void ObstacleModel::update(TrackedObstacles& out) {
         measurementCovariance(fused[g], params.abs_error_to_std * fused[g].distance_error_m, 0.0);
     const double r_major =
         0.5 * (r.trace() + std::sqrt(std::pow(r(0, 0) - r(1, 1), 2) + 4.0 * r(0, 1) * r(1, 0)));
+    const bool range_only = params.sonar_range_update && !fused[g].bearing_known;
     for (std::size_t t = 0; t < tracks_.size(); ++t) {
+      if (range_only) {
+        // A sonar echo: the track must lie in the cone(s), and its range agree with the echo's.
+        const Eigen::Vector2d p = tracks_[t].filter.position();
+        const double half_width = fused[g].cone_half_width_rad +
+                                  std::atan2(params.obstacle_radius_m, std::max(p.norm(), 0.05));
+        if (std::abs(normalizeAngle(std::atan2(p.y(), p.x()) - fused[g].bearing_rad)) > half_width)
+          continue;
+        const double d2 =
+            tracks_[t].filter.rangeMahalanobisSquared(fused[g].distance_m, rangeVariance(fused[g]));
+        if (d2 <= params.sonar_range_gate) candidates.emplace_back(d2, g, t);
+        continue;
+      }
       const double d2 = tracks_[t].filter.mahalanobisSquared(fused[g].position(), r);
       // Physically, too: a walking robot cannot have moved further than the measurement
       // noise plus plausible_speed_mps times the time it was unseen (a long-unseen track's
@@ -411,7 +422,10 @@ void ObstacleModel::update(TrackedObstacles& out) {
         bootstrapVelocity(track);
       }
       const double speed = track.filter.velocity().norm();
-      track.filter.updatePosition(m.position(), measurementCovariance(m, radial_std, speed));
+      if (params.sonar_range_update && !m.bearing_known)
+        track.filter.updateRange(m.distance_m, rangeVariance(m));
+      else
+        track.filter.updatePosition(m.position(), measurementCovariance(m, radial_std, speed));
       track.filter.clampSpeed(params.max_speed_mps);
       track.last_seen_s = now;
       ++track.updates;
@@ -433,11 +447,28 @@ void ObstacleModel::update(TrackedObstacles& out) {
     }
   }
 
-  // 5. Duplicates and occluded camera-only tracks join the obstacle they are.
+  // 5. Stale tracks go, after this frame's measurements had their chance: a track counts the
+  // time a sensor should have seen it and did not (missed_s), and is dropped after
+  // stale_time_s of that; outside every sensor's view (the head looks elsewhere) it is
+  // predicted for unobserved_stale_time_s since it was last seen.
+  for (auto& track : tracks_) {
+    if (track.last_seen_s == now)
+      track.missed_s = 0.0;
+    else if (observable(track.filter.position()))
+      track.missed_s += dt;
+  }
+  std::erase_if(tracks_, [&](const Track& t) {
+    const double unseen = now - t.last_seen_s;
+    if (unseen > params.unobserved_stale_time_s) return true;
+    if (t.updates < params.confirmed_updates && unseen > params.tentative_stale_time_s) return true;
+    return t.missed_s > params.stale_time_s;
+  });
+
+  // 6. Duplicates and occluded camera-only tracks join the obstacle they are.
   const int merged = mergeTracks();
   merged_total_ += merged;
 
-  // 6. Report.
+  // 7. Report.
   out.obstacles.clear();
   for (const auto& track : tracks_) {
     if (track.updates < params.min_updates) continue;

@@ -21,7 +21,7 @@ namespace cuefusion {
 /// Parameters of ObstacleModel (see docs/fusion.md).
 struct ObstacleModelParameters {
   std::string error_models_file = "error_models.yaml";  ///< in Config/Learned/
-  double stale_time_s = 1.0;  ///< tracks not seen for this long while observable are removed
+  double stale_time_s = 1.0;  ///< tracks in a sensor's view this long without being seen go
   /// Tracks outside every sensor's view (camera turned away, beyond the sonar) are predicted
   /// for this long before they are removed: the head sweep must not forget an obstacle.
   double unobserved_stale_time_s = 1.5;
@@ -48,7 +48,12 @@ struct ObstacleModelParameters {
   double obstacle_velocity_inflation_s = 0.1;  ///< ... and by obstacle speed * this
   double sonar_cone_half_width_rad = 0.5236;   ///< one sensor's cone (60 deg)
   double sonar_both_half_width_rad = 0.9599;   ///< both sensors: the union of the cones
-  double max_distance_m = 8.0;                 ///< plausible measurements only
+  /// A sonar echo no camera measurement grouped with updates a track's range only (extended
+  /// Kalman update): its bearing is just somewhere in the cone. Its track must lie in the cone
+  /// and its range pass sonar_range_gate (chi^2, 1 dof); false: a position at the cone's axis.
+  bool sonar_range_update = false;
+  double sonar_range_gate = 6.63;
+  double max_distance_m = 8.0;  ///< plausible measurements only
   /// Nearer than this after the bias is removed is inside the robot: dropped and counted (a
   /// bias learned for another percept source must not put obstacles at the robot's centre).
   double min_distance_m = 0.2;
@@ -112,6 +117,8 @@ struct ObstacleModelParameters {
     v("obstacle_velocity_inflation_s", obstacle_velocity_inflation_s);
     v("sonar_cone_half_width_rad", sonar_cone_half_width_rad);
     v("sonar_both_half_width_rad", sonar_both_half_width_rad);
+    v("sonar_range_update", sonar_range_update);
+    v("sonar_range_gate", sonar_range_gate);
     v("max_distance_m", max_distance_m);
     v("min_distance_m", min_distance_m);
     v("sonar_free_space", sonar_free_space);
@@ -190,6 +197,7 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
     int id = 0;
     ObstacleKalmanFilter filter;
     double last_seen_s = 0.0;
+    double missed_s = 0.0;  ///< time in a sensor's view without being seen, since last seen
     int updates = 0;
     unsigned schemes = 0;
     double distance_std_m = 0.0;
@@ -208,6 +216,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   /// Radial and tangential std of a fused measurement, inflated by the velocities.
   [[nodiscard]] Eigen::Matrix2d measurementCovariance(const FusedMeasurement& m, double radial_std,
                                                       double obstacle_speed_mps) const;
+  /// Variance of a sonar echo's range (its learned error, widened by the robot's speed).
+  [[nodiscard]] double rangeVariance(const FusedMeasurement& m) const;
   /// Replaces the distance by Eq. 4's when that is more certain; returns the radial std used.
   double applyTemporalCue(Track& track, FusedMeasurement& m, double radial_std);
   void bootstrapVelocity(Track& track);

@@ -55,6 +55,39 @@ void ObstacleKalmanFilter::updatePosition(const Eigen::Vector2d& z, const Eigen:
   update(0, z, r);
 }
 
+namespace {
+
+/// Jacobian of the range |p| at the state (the unit vector to the obstacle; x when at 0).
+Eigen::Matrix<double, 1, 4> rangeJacobian(const ObstacleKalmanFilter::Vector4& state) {
+  Eigen::Matrix<double, 1, 4> h = Eigen::Matrix<double, 1, 4>::Zero();
+  const double range = state.head<2>().norm();
+  if (range > 1e-9)
+    h.head<2>() = state.head<2>().transpose() / range;
+  else
+    h(0, 0) = 1.0;
+  return h;
+}
+
+}  // namespace
+
+double ObstacleKalmanFilter::rangeMahalanobisSquared(double range_m, double r) const {
+  const Eigen::Matrix<double, 1, 4> h = rangeJacobian(state_);
+  const double innovation = range_m - state_.head<2>().norm();
+  const double s = (h * covariance_ * h.transpose())(0, 0) + r;
+  return innovation * innovation / s;
+}
+
+void ObstacleKalmanFilter::updateRange(double range_m, double r) {
+  const Eigen::Matrix<double, 1, 4> h = rangeJacobian(state_);
+  const double innovation = range_m - state_.head<2>().norm();
+  const double s = (h * covariance_ * h.transpose())(0, 0) + r;
+  const Vector4 gain = covariance_ * h.transpose() / s;
+  state_ += gain * innovation;
+  const Matrix4 i_kh = Matrix4::Identity() - gain * h;
+  covariance_ = i_kh * covariance_ * i_kh.transpose() + gain * r * gain.transpose();
+  covariance_ = 0.5 * (covariance_ + covariance_.transpose());
+}
+
 void ObstacleKalmanFilter::updateVelocity(const Eigen::Vector2d& v, const Eigen::Matrix2d& r) {
   update(2, v, r);
 }

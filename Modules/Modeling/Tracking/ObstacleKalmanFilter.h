@@ -35,6 +35,11 @@ class ObstacleKalmanFilter {
   [[nodiscard]] double mahalanobisSquared(const Eigen::Vector2d& z, const Eigen::Matrix2d& r) const;
   /// Measurement update with a position z (robot frame) and its covariance r.
   void updatePosition(const Eigen::Vector2d& z, const Eigen::Matrix2d& r);
+  /// Squared Mahalanobis distance of a range measurement (distance of the obstacle's centre)
+  /// with variance r.
+  [[nodiscard]] double rangeMahalanobisSquared(double range_m, double r) const;
+  /// Extended-Kalman update with a range only (a sonar echo: its bearing is only a cone).
+  void updateRange(double range_m, double r);
   /// Measurement update with a velocity observation (e.g. from corrected positions).
   void updateVelocity(const Eigen::Vector2d& v, const Eigen::Matrix2d& r);
 
