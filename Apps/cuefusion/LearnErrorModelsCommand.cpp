@@ -50,9 +50,13 @@ void placeScene(FusionRig& rig, std::mt19937_64& rng, int obstacles) {
 }
 
 nlohmann::json fitJson(const PolynomialErrorModel& m) {
-  return {{"degree", m.degree},         {"samples", m.samples},
-          {"offset", m.offset},         {"mean_abs_error", m.mean_abs_error},
-          {"train_rmse", m.train_rmse}, {"validation_rmse", m.validation_rmse}};
+  return {{"degree", m.degree},
+          {"samples", m.samples},
+          {"outliers", m.outliers},
+          {"offset", m.offset},
+          {"mean_abs_error", m.mean_abs_error},
+          {"train_rmse", m.train_rmse},
+          {"validation_rmse", m.validation_rmse}};
 }
 
 int runLearnErrorModels(const std::vector<std::string>& argv) {
@@ -68,13 +72,20 @@ int runLearnErrorModels(const std::vector<std::string>& argv) {
               "fusion-oracle when the vision modules' learned files are missing)")
       .option("seed", "N", "seed of the poses and the simulator", "1")
       .option("poses", "N", "known poses to visit", "400")
+      .option("outlier-ratio", "R",
+              "samples wrong by more than R times the fitted expected error are gross errors\n"
+              "(false or swapped detections), refitted without; 0: keep all",
+              "4")
       .option("out", "FILE", "write here instead of CONFIG/Learned/error_models.yaml");
   if (!args.parse(argv)) return 0;
   const std::filesystem::path root = args.get("config");
   const int seed = args.getInt("seed");
   const int poses = args.getInt("poses");
+  const double outlier_ratio = args.getDouble("outlier-ratio");
   if (seed < 0) throw UsageError("learn error-models: --seed must be >= 0");
   if (poses < 20) throw UsageError("learn error-models: --poses must be >= 20");
+  if (!(outlier_ratio == 0.0 || outlier_ratio >= 1.0))
+    throw UsageError("learn error-models: --outlier-ratio must be 0 or >= 1");
   const fusion::PerceptChoice choice =
       fusion::choosePercepts(root, args.has("scenario") ? args.get("scenario") : "");
   if (!choice.fallback_reason.empty())
@@ -111,8 +122,8 @@ int runLearnErrorModels(const std::vector<std::string>& argv) {
     if (distance[i].size() < 20)
       throw Error(std::string("learn error-models: only ") + std::to_string(distance[i].size()) +
                   " matched " + schemeName(s) + " measurements (need 20); is the scheme running?");
-    models[s].distance = fitErrorModelSelectDegree(distance[i]);
-    if (s != Scheme::us) models[s].bearing = fitErrorModelSelectDegree(bearing[i]);
+    models[s].distance = fitErrorModelRobust(distance[i], outlier_ratio);
+    if (s != Scheme::us) models[s].bearing = fitErrorModelRobust(bearing[i], outlier_ratio);
   }
   models.provenance["command"] = "cuefusion learn error-models";
   models.provenance["config_scenario"] = choice.config_scenario;
@@ -143,12 +154,13 @@ int runLearnErrorModels(const std::vector<std::string>& argv) {
   if (!choice.fallback_reason.empty())
     std::cout << "  WARNING: VC and VM are PerceptOracle noise, not the real modules: "
               << choice.fallback_reason << "\n";
-  std::cout << "  scheme quantity  samples degree  bias      mean|e|   train rmse  cv rmse\n";
+  std::cout << "  scheme quantity  samples outliers degree  bias      mean|e|   train rmse  cv "
+               "rmse\n";
   auto row = [](const char* scheme, const char* quantity, const PolynomialErrorModel& m,
                 double scale, const char* unit) {
-    std::printf("  %-6s %-9s %7d %6d  %+7.2f%s  %6.2f%s  %7.2f%s  %7.2f%s\n", scheme, quantity,
-                m.samples, m.degree, m.offset * scale, unit, m.mean_abs_error * scale, unit,
-                m.train_rmse * scale, unit, m.validation_rmse * scale, unit);
+    std::printf("  %-6s %-9s %7d %8d %6d  %+7.2f%s  %6.2f%s  %7.2f%s  %7.2f%s\n", scheme, quantity,
+                m.samples, m.outliers, m.degree, m.offset * scale, unit, m.mean_abs_error * scale,
+                unit, m.train_rmse * scale, unit, m.validation_rmse * scale, unit);
   };
   for (Scheme s : all_schemes) {
     row(schemeName(s), "distance", models[s].distance, 100.0, "cm");

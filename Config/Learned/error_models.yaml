@@ -10,63 +10,68 @@ schemes:
   us:
     distance:
       degree: 0
-      coefficients: [0.01947549118]
-      offset: -0.187909586
+      coefficients: [0.01705692726]
+      offset: -0.1897915621
       distance_range_m: [0.2, 1.483268512]
       bearing_range_rad: [-0.4363, 0.4363]
       min_error: 0.001
       fit:
-        train_rmse: 0.02521424581
-        validation_rmse: 0.02533316423
-        mean_abs_error: 0.01947549118
-        samples: 263
+        train_rmse: 0.01235352969
+        validation_rmse: 0.01242158321
+        mean_abs_error: 0.01705692726
+        samples: 259
+        outliers: 4
   vc:
     distance:
-      degree: 4
-      coefficients: [1.090482163, 6.887996227, -1.167444319, 15.30183857, -8.247082991, -0.5690605212, 15.08141417, -16.00483068, -3.045839612, -0.3576058, 6.080340245, -9.169621966, -2.633323226, -0.5875593092, 0.01618865461]
-      offset: -0.08581430486
-      distance_range_m: [0.3382553508, 9.243845684]
-      bearing_range_rad: [-0.4056858472, 0.4157380569]
-      min_error: 0.001
-      fit:
-        train_rmse: 0.3657437714
-        validation_rmse: 0.4592572446
-        mean_abs_error: 0.1768940297
-        samples: 539
-    bearing:
       degree: 2
-      coefficients: [-0.003201118969, 0.008208405258, -0.00499308402, 0.05880409661, -0.008489930016, 0.01050442155]
-      offset: -0.0003285821996
+      coefficients: [0.02199604223, -0.01805855642, 0.00757572147, 0.09749454961, -0.01390589902, -0.005835660693]
+      offset: -0.08810059276
+      distance_range_m: [0.3382553508, 4.070909369]
+      bearing_range_rad: [-0.4056858472, 0.4157380569]
+      min_error: 0.001
+      fit:
+        train_rmse: 0.04726486219
+        validation_rmse: 0.04881939687
+        mean_abs_error: 0.04349847037
+        samples: 467
+        outliers: 72
+    bearing:
+      degree: 3
+      coefficients: [0.01450954321, 0.0470008049, 0.01392472973, -0.02950030951, 0.04784987881, 0.01830531989, -0.1312395778, 0.0382728571, 0.01152398003, -0.0001767797777]
+      offset: -0.0002723280269
       distance_range_m: [0.3382553508, 9.243845684]
       bearing_range_rad: [-0.4056858472, 0.4157380569]
       min_error: 0.001
       fit:
-        train_rmse: 0.023004052
-        validation_rmse: 0.02316840908
-        mean_abs_error: 0.01980939694
-        samples: 539
+        train_rmse: 0.01790401738
+        validation_rmse: 0.01843179318
+        mean_abs_error: 0.01827837896
+        samples: 488
+        outliers: 51
   vm:
     distance:
-      degree: 0
-      coefficients: [0.1962760193]
-      offset: -0.2061976608
-      distance_range_m: [0.2105915057, 5.175643365]
-      bearing_range_rad: [-0.5489121123, 0.4962346372]
+      degree: 1
+      coefficients: [0.134077867, 0.06907026515, -0.004384327388]
+      offset: -0.1887799613
+      distance_range_m: [0.2105915057, 4.38482667]
+      bearing_range_rad: [-0.4842332101, 0.4962346372]
       min_error: 0.001
       fit:
-        train_rmse: 0.3240487317
-        validation_rmse: 0.3259813283
-        mean_abs_error: 0.1962760193
-        samples: 478
+        train_rmse: 0.1061740377
+        validation_rmse: 0.1071852138
+        mean_abs_error: 0.1253506609
+        samples: 443
+        outliers: 35
     bearing:
       degree: 2
-      coefficients: [0.002346609349, -0.005522591198, -0.005225908142, 0.03785235664, 7.281711469e-05, 0.0159062044]
-      offset: 0.0007686348153
+      coefficients: [-0.0003831900705, -0.006993761666, -0.006779403187, 0.03054468025, -0.003403239337, 0.02221074302]
+      offset: 0.001233811149
       distance_range_m: [0.2105915057, 5.175643365]
       bearing_range_rad: [-0.5489121123, 0.4962346372]
       min_error: 0.001
       fit:
-        train_rmse: 0.01676512135
-        validation_rmse: 0.01720540527
-        mean_abs_error: 0.01456407561
-        samples: 478
+        train_rmse: 0.01248001106
+        validation_rmse: 0.01302291635
+        mean_abs_error: 0.01325311931
+        samples: 427
+        outliers: 51

@@ -10,29 +10,31 @@ schemes:
   us:
     distance:
       degree: 0
-      coefficients: [0.01947549118]
-      offset: -0.187909586
+      coefficients: [0.01705692726]
+      offset: -0.1897915621
       distance_range_m: [0.2, 1.483268512]
       bearing_range_rad: [-0.4363, 0.4363]
       min_error: 0.001
       fit:
-        train_rmse: 0.02521424581
-        validation_rmse: 0.02533316423
-        mean_abs_error: 0.01947549118
-        samples: 263
+        train_rmse: 0.01235352969
+        validation_rmse: 0.01242158321
+        mean_abs_error: 0.01705692726
+        samples: 259
+        outliers: 4
   vc:
     distance:
-      degree: 0
-      coefficients: [0.3170185864]
-      offset: -0.1411453473
-      distance_range_m: [0.296952982, 2.326494205]
+      degree: 1
+      coefficients: [0.153795753, 0.1270320944, -0.01045601492]
+      offset: 0.009147173607
+      distance_range_m: [0.3169705534, 2.326494205]
       bearing_range_rad: [-0.5310753973, 0.4830617043]
       min_error: 0.001
       fit:
-        train_rmse: 0.4121968812
-        validation_rmse: 0.4160307491
-        mean_abs_error: 0.3170185864
-        samples: 229
+        train_rmse: 0.1236985385
+        validation_rmse: 0.1248952983
+        mean_abs_error: 0.1542054787
+        samples: 199
+        outliers: 30
     bearing:
       degree: 0
       coefficients: [0.03742565141]
@@ -45,28 +47,31 @@ schemes:
         validation_rmse: 0.03101545053
         mean_abs_error: 0.03742565141
         samples: 229
+        outliers: 0
   vm:
     distance:
       degree: 1
-      coefficients: [0.2320396418, 0.1658304379, -0.02831697487]
-      offset: 0.02403694768
+      coefficients: [0.1885497265, 0.1617129644, -0.02011965494]
+      offset: 0.01837694604
       distance_range_m: [0.3436104384, 4.610131299]
       bearing_range_rad: [-0.4672448037, 0.4542581969]
       min_error: 0.001
       fit:
-        train_rmse: 0.2743759228
-        validation_rmse: 0.2770649462
-        mean_abs_error: 0.2119813788
-        samples: 399
+        train_rmse: 0.134291656
+        validation_rmse: 0.1358970036
+        mean_abs_error: 0.1699481697
+        samples: 383
+        outliers: 16
     bearing:
       degree: 0
-      coefficients: [0.02235355211]
-      offset: 0.0003230393797
+      coefficients: [0.02215679813]
+      offset: 7.903917175e-05
       distance_range_m: [0.3436104384, 4.610131299]
       bearing_range_rad: [-0.4672448037, 0.4542581969]
       min_error: 0.001
       fit:
-        train_rmse: 0.0167434627
-        validation_rmse: 0.0167909868
-        mean_abs_error: 0.02235355211
-        samples: 399
+        train_rmse: 0.01634949812
+        validation_rmse: 0.01643141007
+        mean_abs_error: 0.02215679813
+        samples: 398
+        outliers: 1

@@ -53,6 +53,32 @@ TEST(ErrorModelFit, NoisyPolynomialStillPicksDegreeTwoAndPredictsClosely) {
       EXPECT_NEAR(model.predict(d, theta), knownError(d, theta), 0.004);
 }
 
+TEST(ErrorModelFit, RobustFitIgnoresGrossErrorsAndCountsThem) {
+  // The noisy polynomial plus one false detection per ten samples, 2-3 m off (one sign, as
+  // detections of a farther robot are; over 6 times the largest expected error): the plain
+  // fit is pulled up and biased, the robust one recovers the polynomial and rejects them.
+  const auto clean_samples = gridSamples(0.005, 7);
+  auto samples = clean_samples;
+  int gross = 0;
+  for (std::size_t i = 0; i < clean_samples.size(); i += 10, ++gross)
+    samples.push_back({clean_samples[i].distance_m, clean_samples[i].bearing_rad,
+                       -2.0 - 0.1 * static_cast<double>(i % 11)});
+  const auto plain = fitErrorModelSelectDegree(samples);
+  const auto robust = fitErrorModelRobust(samples, 4.0);
+  EXPECT_EQ(plain.outliers, 0);
+  EXPECT_GT(plain.predict(1.7, 0.0), 2.0 * knownError(1.7, 0.0));
+  EXPECT_EQ(robust.outliers, gross);
+  EXPECT_EQ(robust.samples, static_cast<int>(samples.size()) - gross);
+  EXPECT_NEAR(robust.offset, 0.0, 0.005);
+  for (double d : {0.6, 1.7, 3.9})
+    for (double theta : {-0.35, 0.0, 0.2})
+      EXPECT_NEAR(robust.predict(d, theta), knownError(d, theta), 0.01);
+  // Without gross errors nothing is rejected: the fit is the plain one.
+  const auto clean = fitErrorModelRobust(clean_samples, 4.0);
+  EXPECT_EQ(clean.outliers, 0);
+  EXPECT_EQ(clean.degree, 2);
+}
+
 TEST(ErrorModelFit, ConstantErrorGivesDegreeZero) {
   std::vector<ErrorSample> samples;
   for (int i = 0; i < 40; ++i)

@@ -141,4 +141,31 @@ PolynomialErrorModel fitErrorModelSelectDegree(const std::vector<ErrorSample>& s
   return model;
 }
 
+PolynomialErrorModel fitErrorModelRobust(const std::vector<ErrorSample>& samples,
+                                         double outlier_ratio, int max_rounds,
+                                         const ErrorFitOptions& options) {
+  PolynomialErrorModel model = fitErrorModelSelectDegree(samples, options);
+  if (!(outlier_ratio > 0.0)) return model;
+  const int folds = std::max(2, options.folds);
+  std::vector<bool> inlier(samples.size(), true);
+  for (int round = 1; round < max_rounds; ++round) {
+    std::vector<ErrorSample> kept;
+    std::vector<bool> next(samples.size());
+    bool changed = false;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const auto& s = samples[i];
+      next[i] = std::abs(s.error - model.offset) <=
+                outlier_ratio * model.predict(s.distance_m, s.bearing_rad);
+      changed = changed || next[i] != inlier[i];
+      if (next[i]) kept.push_back(s);
+    }
+    // Too few inliers to choose a degree: the samples are not one noise process; keep the fit.
+    if (!changed || static_cast<int>(kept.size()) < folds) break;
+    inlier = next;
+    model = fitErrorModelSelectDegree(kept, options);
+    model.outliers = static_cast<int>(samples.size() - kept.size());
+  }
+  return model;
+}
+
 }  // namespace cuefusion

@@ -29,7 +29,8 @@ struct PolynomialErrorModel {
   double train_rmse = 0.0;       ///< of |error - offset| against the prediction
   double validation_rmse = 0.0;  ///< k-fold cross-validated rmse at the chosen degree
   double mean_abs_error = 0.0;   ///< mean |error - offset| of the training data
-  int samples = 0;
+  int samples = 0;               ///< fitted on (inliers)
+  int outliers = 0;              ///< samples rejected as gross errors (fitErrorModelRobust)
 
   /// Expected absolute error at a measured (d, θ); always >= min_error and finite.
   [[nodiscard]] double predict(double distance_m, double bearing_rad) const;
@@ -60,5 +61,14 @@ PolynomialErrorModel fitErrorModel(const std::vector<ErrorSample>& samples, int 
 /// all samples. Throws std::invalid_argument when there are fewer samples than folds.
 PolynomialErrorModel fitErrorModelSelectDegree(const std::vector<ErrorSample>& samples,
                                                const ErrorFitOptions& options = {});
+
+/// fitErrorModelSelectDegree on the inliers: a sample whose |error - offset| exceeds
+/// outlier_ratio times the model's prediction is a gross error (a false detection, a
+/// detection of another obstacle), not the scheme's measurement noise; the fit is repeated
+/// without such samples until the set stops changing (at most max_rounds fits). The model
+/// records how many it rejected. outlier_ratio <= 0: no rejection.
+PolynomialErrorModel fitErrorModelRobust(const std::vector<ErrorSample>& samples,
+                                         double outlier_ratio, int max_rounds = 10,
+                                         const ErrorFitOptions& options = {});
 
 }  // namespace cuefusion

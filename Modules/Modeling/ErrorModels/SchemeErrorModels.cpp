@@ -114,11 +114,13 @@ class Reader {
                         "expected a positive number");
     if (const YAML::Node fit = child(node, "fit", path, false)) {
       const std::string fit_path = path + "fit.";
-      onlyKeys(fit, {"train_rmse", "validation_rmse", "mean_abs_error", "samples"}, fit_path);
+      onlyKeys(fit, {"train_rmse", "validation_rmse", "mean_abs_error", "samples", "outliers"},
+               fit_path);
       m.train_rmse = number(fit, "train_rmse", fit_path);
       m.validation_rmse = number(fit, "validation_rmse", fit_path);
       m.mean_abs_error = number(fit, "mean_abs_error", fit_path);
       m.samples = static_cast<int>(number(fit, "samples", fit_path));
+      if (fit["outliers"]) m.outliers = static_cast<int>(number(fit, "outliers", fit_path));
     }
     return m;
   }
@@ -142,6 +144,7 @@ void emitModel(YAML::Emitter& out, const PolynomialErrorModel& m) {
   out << YAML::Key << "validation_rmse" << YAML::Value << m.validation_rmse;
   out << YAML::Key << "mean_abs_error" << YAML::Value << m.mean_abs_error;
   out << YAML::Key << "samples" << YAML::Value << m.samples;
+  out << YAML::Key << "outliers" << YAML::Value << m.outliers;
   out << YAML::EndMap << YAML::EndMap;
 }
 
