@@ -1,6 +1,6 @@
 # ObstacleModel: fusion of US, VC and VM into Kalman tracks (docs/fusion.md).
 error_models_file: error_models.yaml
-stale_time_s: 1.0  # unseen this long while a sensor should see it: removed
+stale_time_s: 1.0  # this long in a sensor's view without being seen: removed
 unobserved_stale_time_s: 1.5  # outside every sensor's view: predicted this long (4 s: fewer goals, docs/results-navigation.md)
 tentative_stale_time_s: 0.3  # tracks with fewer than confirmed_updates: removed after this unseen
 confirmed_updates: 5
@@ -22,6 +22,8 @@ robot_velocity_inflation_s: 0.1
 obstacle_velocity_inflation_s: 0.1
 sonar_cone_half_width_rad: 0.5236
 sonar_both_half_width_rad: 0.9599
+sonar_range_update: true  # a sonar echo no camera grouped with updates a track's range only (EKF)
+sonar_range_gate: 6.63  # chi^2 (1 dof, 99 %) of the echo's range against the track
 max_distance_m: 8.0
 min_distance_m: 0.2  # nearer after the bias is removed: inside the robot, dropped and counted
 sonar_free_space: true  # camera measurements where the sonar reads empty space are dropped

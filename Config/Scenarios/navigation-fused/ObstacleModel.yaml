@@ -2,7 +2,7 @@
 # percepts this scenario uses): `cuefusion learn error-models --scenario fusion-oracle --seed 1
 # --out Config/Learned/error_models_oracle.yaml`. Otherwise as Config/Default/ObstacleModel.yaml.
 error_models_file: error_models_oracle.yaml
-stale_time_s: 1.0  # unseen this long while a sensor should see it: removed
+stale_time_s: 1.0  # this long in a sensor's view without being seen: removed
 unobserved_stale_time_s: 1.5  # outside every sensor's view: predicted this long (4 s: fewer goals, docs/results-navigation.md)
 tentative_stale_time_s: 0.3  # tracks with fewer than confirmed_updates: removed after this unseen
 confirmed_updates: 5
@@ -24,6 +24,8 @@ robot_velocity_inflation_s: 0.1
 obstacle_velocity_inflation_s: 0.1
 sonar_cone_half_width_rad: 0.5236
 sonar_both_half_width_rad: 0.9599
+sonar_range_update: true  # a sonar echo no camera grouped with updates a track's range only (EKF)
+sonar_range_gate: 6.63  # chi^2 (1 dof, 99 %) of the echo's range against the track
 max_distance_m: 8.0
 min_distance_m: 0.2  # nearer after the bias is removed: inside the robot, dropped and counted
 temporal_cues: true

@@ -51,7 +51,7 @@ struct ObstacleModelParameters {
   /// A sonar echo no camera measurement grouped with updates a track's range only (extended
   /// Kalman update): its bearing is just somewhere in the cone. Its track must lie in the cone
   /// and its range pass sonar_range_gate (chi^2, 1 dof); false: a position at the cone's axis.
-  bool sonar_range_update = false;
+  bool sonar_range_update = true;
   double sonar_range_gate = 6.63;
   double max_distance_m = 8.0;  ///< plausible measurements only
   /// Nearer than this after the bias is removed is inside the robot: dropped and counted (a
