@@ -12,7 +12,7 @@ camera_range_m: 4.0
 sonar_range_m: 1.2
 max_tracks: 16
 min_updates: 2
-acceleration_std_mps2: 0.2  # walking NAOs: <= 0.2 m/s changes over >= 1 s; 0.5 made still obstacles ~0.35 m/s "fast"
+acceleration_std_mps2: 0.05  # Sim2D walkers: constant speed and turn rate per segment, so v x omega <= 0.2 x 0.3 = 0.06 m/s^2 (0.2 before session 6; docs/results-navigation.md)
 odometry_noise_fraction: 0.05
 initial_velocity_std_mps: 0.15  # walkers here move at <= 0.2 m/s
 max_speed_mps: 0.5  # walking NAOs are slower
