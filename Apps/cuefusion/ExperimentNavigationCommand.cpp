@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -33,10 +34,20 @@ struct Trial {
   bool reached = false;
   double time_s = 0.0;  ///< to the goal (reached only)
   double min_clearance_m = 0.0;
-  double first_collision_s = -1.0;                  ///< time of the first contact (collided only)
-  std::string first_partner;                        ///< what it touched first ("robot 3", "net")
+  double first_collision_s = -1.0;  ///< time of the first contact (collided only)
+  std::string first_partner;        ///< what it touched first ("robot 3", "net")
+  /// Robot 0's mean speed towards the partner over the kClosingWindow cycles before the first
+  /// contact (field truth; a static partner counts as approached at robot 0's speed). Below
+  /// -kClosingMps it was moving away and was walked into by a walker that does not avoid.
+  double first_closing_mps = 0.0;
   Eigen::Vector2d end_m = Eigen::Vector2d::Zero();  ///< where robot 0 was at the end
 };
+
+/// Robot 0 moving away from what it touched faster than this was walked into.
+constexpr double kClosingMps = 0.02;
+/// Cycles before a contact over which robot 0's approach speed is averaged (0.5 s: the
+/// contact's own push is not the approach).
+constexpr std::size_t kClosingWindow = 15;
 
 /// Mean and (population) standard deviation.
 nlohmann::json stat(const std::vector<double>& values) {
@@ -63,8 +74,25 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   const sim2d::RobotSettings& robot = scenario.robots.front();
   const Eigen::Vector2d goal(robot.target.x_m, robot.target.y_m);
   Trial trial;
+  std::deque<Eigen::Vector2d> recent{sim.robotPose(robot.id).translation_m};  // oldest first
+  bool contact_seen = false;
   while (!sim.finished()) {
     sim.runCycle();
+    const Eigen::Vector2d position = sim.robotPose(robot.id).translation_m;
+    if (const sim2d::ContactEvent* first = sim.records().front().firstCollision();
+        first != nullptr && !contact_seen) {
+      contact_seen = true;
+      const Eigen::Vector2d velocity =
+          (recent.back() - recent.front()) /
+          (sim2d::Simulator::kCycle_s *
+           static_cast<double>(std::max<std::size_t>(recent.size() - 1, 1)));
+      Eigen::Vector2d towards = velocity.normalized();
+      if (first->partner.kind == sim2d::EntityKind::robot)
+        towards = (sim.robotPose(first->partner.id).translation_m - position).normalized();
+      trial.first_closing_mps = velocity.norm() > 0.0 ? velocity.dot(towards) : 0.0;
+    }
+    recent.push_back(position);
+    if (recent.size() > kClosingWindow + 1) recent.pop_front();
     if (Cognition* cognition = sim.cognition(robot.id); cognition != nullptr) {
       Blackboard& bb = cognition->blackboard();
       tracking.add(bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
@@ -175,12 +203,13 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   result["first_seed"] = first_seed;
   const bool progress = !args.has("quiet");
   for (const auto& policy : policies) {
-    std::vector<double> collided, reached, times, clearances;
+    std::vector<double> collided, walked_into, reached, times, clearances;
     TrackingQuality tracking;
     for (int i = 0; i < trials; ++i) {
       const auto seed = static_cast<std::uint64_t>(first_seed) + static_cast<std::uint64_t>(i);
       const Trial t = runTrial(scenario, root, policy, seed, args.has("trace"), tracking);
       collided.push_back(t.collided ? 1.0 : 0.0);
+      walked_into.push_back(t.collided && t.first_closing_mps < -kClosingMps ? 1.0 : 0.0);
       reached.push_back(t.reached ? 1.0 : 0.0);
       if (t.reached) times.push_back(t.time_s);
       clearances.push_back(t.min_clearance_m);
@@ -192,18 +221,18 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
             policy.c_str(), static_cast<unsigned long long>(seed), t.reached ? "goal" : "no goal",
             t.collided ? ", COLLISION" : "", t.min_clearance_m, t.end_m.x(), t.end_m.y(),
             t.collided
-                ? (" at " + std::to_string(t.first_collision_s) + " s with " + t.first_partner)
+                ? (" at " + std::to_string(t.first_collision_s) + " s with " + t.first_partner +
+                   ", robot 0 approaching it at " + std::to_string(t.first_closing_mps) + " m/s")
                       .c_str()
                 : "");
       else if (progress)
         std::fprintf(stderr, "\rnavigation %-9s trial %d/%d", policy.c_str(), i + 1, trials);
     }
     if (progress && !args.has("per-trial")) std::fprintf(stderr, "\n");
-    result["policies"][policy] = {{"collision_rate", stat(collided)},
-                                  {"goal_rate", stat(reached)},
-                                  {"mean_time_s", stat(times)},
-                                  {"min_clearance_m", stat(clearances)},
-                                  {"tracking", tracking.summary()}};
+    result["policies"][policy] = {
+        {"collision_rate", stat(collided)},    {"walked_into_rate", stat(walked_into)},
+        {"goal_rate", stat(reached)},          {"mean_time_s", stat(times)},
+        {"min_clearance_m", stat(clearances)}, {"tracking", tracking.summary()}};
   }
   if (args.has("json")) {
     std::cout << result.dump(2) << "\n";
@@ -230,6 +259,14 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
                 cell(p["goal_rate"], 16).c_str(), cell(p["mean_time_s"], 18).c_str(),
                 cell(p["min_clearance_m"], 20).c_str());
   }
+  std::printf(
+      "of which walked into (robot 0 moving away from it at > %.2f m/s over the %.1f s "
+      "before):",
+      kClosingMps, static_cast<double>(kClosingWindow) * sim2d::Simulator::kCycle_s);
+  for (const auto& policy : policies)
+    std::printf(" %s %.3f", policy.c_str(),
+                result["policies"][policy]["walked_into_rate"]["mean"].get<double>());
+  std::printf("\n");
   std::printf("tracking of the true robots within 1.2 m (policies with TrackedObstacles):\n");
   for (const auto& policy : policies) {
     const auto& t = result["policies"][policy]["tracking"];
