@@ -45,7 +45,7 @@ void placeScene(FusionRig& rig, std::mt19937_64& rng, int obstacles) {
       rig.placeObstacleRelative(k, p, angle(rng));
       break;
     }
-    if (placed.size() < static_cast<std::size_t>(k + 1)) rig.parkObstacle(k);
+    if (placed.size() < static_cast<std::size_t>(k) + 1) rig.parkObstacle(k);
   }
 }
 

@@ -81,6 +81,7 @@ TEST(ErrorModelFit, RobustFitIgnoresGrossErrorsAndCountsThem) {
 
 TEST(ErrorModelFit, ConstantErrorGivesDegreeZero) {
   std::vector<ErrorSample> samples;
+  samples.reserve(40);
   for (int i = 0; i < 40; ++i)
     samples.push_back({0.5 + 0.1 * i, 0.01 * (i % 7), (i % 2 ? 1 : -1) * 0.07});
   const auto model = fitErrorModelSelectDegree(samples);
@@ -114,6 +115,7 @@ TEST(ErrorModelFit, PredictionIsClampedToPositiveMinimumAndFittedRange) {
 
 TEST(ErrorModelFit, LearnsTheBiasAsOffset) {
   std::vector<ErrorSample> samples;
+  samples.reserve(50);
   for (int i = 0; i < 50; ++i)
     samples.push_back({1.0 + 0.05 * i, 0.0, 0.1 + (i % 2 ? 0.03 : -0.03)});
   const auto m = fitErrorModelSelectDegree(samples);
