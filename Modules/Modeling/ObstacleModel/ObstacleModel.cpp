@@ -56,8 +56,7 @@ bool ObstacleModel::contradictedBySonar(const SchemeMeasurement& m) const {
   const double nearest_surface_m =
       m.distance_m - params.obstacle_radius_m + params.sonar_contradiction_sigmas * std;
   // The obstacle's body must reach this far into the cone for the sonar to surely see it.
-  const double inside = params.sonar_cone_half_width_rad +
-                        std::atan2(params.obstacle_radius_m, std::max(m.distance_m, 0.05)) -
+  const double inside = params.sonar_cone_half_width_rad + angularHalfWidth(m.distance_m) -
                         params.sonar_free_cone_margin_rad;
   auto contradicts = [&](double axis_rad, double free_m) {
     const double trusted = std::min(free_m, params.sonar_free_trust_m);
@@ -94,6 +93,10 @@ Eigen::Matrix2d ObstacleModel::measurementCovariance(const FusedMeasurement& m, 
                            params.obstacle_velocity_inflation_s * obstacle_speed_mps;
   const double tangential = params.abs_error_to_std * m.bearing_error_rad * m.distance_m;
   return polarCovariance(m.bearing_rad, radial_std + inflation, tangential + inflation);
+}
+
+double ObstacleModel::angularHalfWidth(double distance_m) const {
+  return std::atan2(params.obstacle_radius_m, std::max(distance_m, 0.05));
 }
 
 double ObstacleModel::rangeVariance(const FusedMeasurement& m) const {
@@ -294,8 +297,7 @@ int ObstacleModel::mergeTracks() {
       const Track& far = other_farther ? tracks_[other] : tracks_[keep];
       const Track& near = other_farther ? tracks_[keep] : tracks_[other];
       const Eigen::Vector2d near_position = near.filter.position();
-      const double half_width =
-          std::atan2(params.obstacle_radius_m, std::max(near_position.norm(), 0.05));
+      const double half_width = angularHalfWidth(near_position.norm());
       const double near_bearing_std =
           polarStd(near_position, near.filter.positionCovariance()).bearing_std_rad;
       const double bearing_difference =
@@ -367,8 +369,7 @@ void ObstacleModel::update(TrackedObstacles& out) {
       if (range_only) {
         // A sonar echo: the track must lie in the cone(s), and its range agree with the echo's.
         const Eigen::Vector2d p = tracks_[t].filter.position();
-        const double half_width = fused[g].cone_half_width_rad +
-                                  std::atan2(params.obstacle_radius_m, std::max(p.norm(), 0.05));
+        const double half_width = fused[g].cone_half_width_rad + angularHalfWidth(p.norm());
         if (std::abs(normalizeAngle(std::atan2(p.y(), p.x()) - fused[g].bearing_rad)) > half_width)
           continue;
         const double d2 =

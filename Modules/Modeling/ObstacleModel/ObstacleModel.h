@@ -216,6 +216,9 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   /// Radial and tangential std of a fused measurement, inflated by the velocities.
   [[nodiscard]] Eigen::Matrix2d measurementCovariance(const FusedMeasurement& m, double radial_std,
                                                       double obstacle_speed_mps) const;
+  /// The angle a robot's body (obstacle_radius_m) covers either side of its centre at this
+  /// distance (floored at 5 cm).
+  [[nodiscard]] double angularHalfWidth(double distance_m) const;
   /// Variance of a sonar echo's range (its learned error, widened by the robot's speed).
   [[nodiscard]] double rangeVariance(const FusedMeasurement& m) const;
   /// Replaces the distance by Eq. 4's when that is more certain; returns the radial std used.
