@@ -57,35 +57,54 @@ void ObstacleKalmanFilter::updatePosition(const Eigen::Vector2d& z, const Eigen:
 
 namespace {
 
-/// Jacobian of the range |p| at the state (the unit vector to the obstacle; x when at 0).
-Eigen::Matrix<double, 1, 4> rangeJacobian(const ObstacleKalmanFilter::Vector4& state) {
+using Vector4 = ObstacleKalmanFilter::Vector4;
+using Matrix4 = ObstacleKalmanFilter::Matrix4;
+
+/// A range measurement linearised at the state: the Jacobian of |p| (the unit vector to the
+/// obstacle; x when at 0), the innovation and its variance.
+struct RangeInnovation {
   Eigen::Matrix<double, 1, 4> h = Eigen::Matrix<double, 1, 4>::Zero();
+  double innovation = 0.0;
+  double s = 0.0;
+};
+
+RangeInnovation rangeInnovation(const Vector4& state, const Matrix4& covariance, double range_m,
+                                double r) {
+  RangeInnovation out;
   const double range = state.head<2>().norm();
   if (range > 1e-9)
-    h.head<2>() = state.head<2>().transpose() / range;
+    out.h.head<2>() = state.head<2>().transpose() / range;
   else
-    h(0, 0) = 1.0;
-  return h;
+    out.h(0, 0) = 1.0;
+  out.innovation = range_m - range;
+  out.s = (out.h * covariance * out.h.transpose())(0, 0) + r;
+  return out;
+}
+
+/// State and Joseph-form covariance update with a gain (the Joseph form keeps the covariance
+/// symmetric positive definite), for measurements of any dimension M.
+template <int M>
+void correct(Vector4& state, Matrix4& covariance, const Eigen::Matrix<double, 4, M>& gain,
+             const Eigen::Matrix<double, M, 4>& h, const Eigen::Matrix<double, M, 1>& innovation,
+             const Eigen::Matrix<double, M, M>& r) {
+  state += gain * innovation;
+  const Matrix4 i_kh = Matrix4::Identity() - gain * h;
+  covariance = i_kh * covariance * i_kh.transpose() + gain * r * gain.transpose();
+  covariance = 0.5 * (covariance + covariance.transpose());
 }
 
 }  // namespace
 
 double ObstacleKalmanFilter::rangeMahalanobisSquared(double range_m, double r) const {
-  const Eigen::Matrix<double, 1, 4> h = rangeJacobian(state_);
-  const double innovation = range_m - state_.head<2>().norm();
-  const double s = (h * covariance_ * h.transpose())(0, 0) + r;
-  return innovation * innovation / s;
+  const RangeInnovation m = rangeInnovation(state_, covariance_, range_m, r);
+  return m.innovation * m.innovation / m.s;
 }
 
 void ObstacleKalmanFilter::updateRange(double range_m, double r) {
-  const Eigen::Matrix<double, 1, 4> h = rangeJacobian(state_);
-  const double innovation = range_m - state_.head<2>().norm();
-  const double s = (h * covariance_ * h.transpose())(0, 0) + r;
-  const Vector4 gain = covariance_ * h.transpose() / s;
-  state_ += gain * innovation;
-  const Matrix4 i_kh = Matrix4::Identity() - gain * h;
-  covariance_ = i_kh * covariance_ * i_kh.transpose() + gain * r * gain.transpose();
-  covariance_ = 0.5 * (covariance_ + covariance_.transpose());
+  const RangeInnovation m = rangeInnovation(state_, covariance_, range_m, r);
+  const Vector4 gain = covariance_ * m.h.transpose() / m.s;
+  correct<1>(state_, covariance_, gain, m.h, Eigen::Matrix<double, 1, 1>(m.innovation),
+             Eigen::Matrix<double, 1, 1>(r));
 }
 
 void ObstacleKalmanFilter::updateVelocity(const Eigen::Vector2d& v, const Eigen::Matrix2d& r) {
@@ -99,11 +118,7 @@ void ObstacleKalmanFilter::update(int offset, const Eigen::Vector2d& z, const Ei
   const Eigen::Vector2d innovation = z - h * state_;
   const Eigen::Matrix2d s = h * covariance_ * h.transpose() + r;
   const Eigen::Matrix<double, 4, 2> gain = covariance_ * h.transpose() * s.inverse();
-  state_ += gain * innovation;
-  // Joseph form keeps the covariance symmetric positive definite.
-  const Matrix4 i_kh = Matrix4::Identity() - gain * h;
-  covariance_ = i_kh * covariance_ * i_kh.transpose() + gain * r * gain.transpose();
-  covariance_ = 0.5 * (covariance_ + covariance_.transpose());
+  correct<2>(state_, covariance_, gain, h, innovation, r);
 }
 
 void ObstacleKalmanFilter::resetVelocity(double velocity_std_mps) {
