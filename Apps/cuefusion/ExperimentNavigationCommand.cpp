@@ -10,6 +10,7 @@
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
+#include "Apps/Common/RateInterval.h"
 #include "Apps/Common/TrackingQuality.h"
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Modeling/TrackedObstacles.h"
@@ -25,8 +26,10 @@ namespace cuefusion::app {
 namespace {
 
 constexpr const char* kPolicies[] = {"none", "sonar", "color", "mser_sift", "fused"};
-/// Not one of the paper's policies: the fused walker on perfect obstacle knowledge.
-constexpr const char* kUpperBound = "oracle";
+/// Not the paper's policies: the fused walker and head on perfect obstacle knowledge (oracle),
+/// and on perfect knowledge of what the camera saw in the last 3 s (oracle_memory): upper
+/// bounds for the walker and for the tracker.
+constexpr const char* kUpperBounds[] = {"oracle", "oracle_memory"};
 
 /// The outcome of one crossing trial for robot 0.
 struct Trial {
@@ -167,8 +170,9 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       .option("seed", "N", "seed of the first trial", "1")
       .option("scenario", "NAME", "scenario file to run", "crossing-dense")
       .option("policies", "LIST",
-              "comma-separated subset of none,sonar,color,mser_sift,fused (and oracle: perfect "
-              "obstacle knowledge, an upper bound)",
+              "comma-separated subset of none,sonar,color,mser_sift,fused (and the upper bounds "
+              "oracle: perfect obstacle knowledge, oracle_memory: perfect knowledge of what the "
+              "camera saw in the last 3 s)",
               "none,sonar,color,mser_sift,fused")
       .flag("quiet", "no progress on stderr")
       .flag("per-trial", "one line per trial on stderr (seed, outcome, end position)")
@@ -183,10 +187,12 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   {
     for (const std::string& p : args.getList("policies")) {
       if (p.empty()) continue;
-      if (p != kUpperBound &&
-          std::find(std::begin(kPolicies), std::end(kPolicies), p) == std::end(kPolicies))
+      const auto known = [&p](const auto& names) {
+        return std::find(std::begin(names), std::end(names), p) != std::end(names);
+      };
+      if (!known(kPolicies) && !known(kUpperBounds))
         throw UsageError("experiment navigation: unknown policy '" + p +
-                         "' (none, sonar, color, mser_sift, fused, oracle)");
+                         "' (none, sonar, color, mser_sift, fused, oracle, oracle_memory)");
       policies.push_back(p);
     }
   }
@@ -229,8 +235,12 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
         std::fprintf(stderr, "\rnavigation %-9s trial %d/%d", policy.c_str(), i + 1, trials);
     }
     if (progress && !args.has("per-trial")) std::fprintf(stderr, "\n");
+    nlohmann::json collision_rate = stat(collided);
+    const auto collisions = static_cast<long>(std::count(collided.begin(), collided.end(), 1.0));
+    const RateInterval interval = wilsonInterval(collisions, trials);
+    collision_rate["ci95"] = {interval.low, interval.high};
     result["policies"][policy] = {
-        {"collision_rate", stat(collided)},    {"walked_into_rate", stat(walked_into)},
+        {"collision_rate", collision_rate},    {"walked_into_rate", stat(walked_into)},
         {"goal_rate", stat(reached)},          {"mean_time_s", stat(times)},
         {"min_clearance_m", stat(clearances)}, {"tracking", tracking.summary()}};
   }
@@ -240,7 +250,7 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   }
   std::printf("navigation: %d trial(s) per policy, scenario %s, seeds %d..%d\n", trials,
               scenario.name.c_str(), first_seed, first_seed + trials - 1);
-  std::printf("%-10s %16s %16s %18s %20s\n", "policy", "collision rate", "goal rate",
+  std::printf("%-13s %16s %16s %18s %20s\n", "policy", "collision rate", "goal rate",
               "time to goal (s)", "min clearance (m)");
   auto cell = [](const nlohmann::json& s, int width) {
     char text[64];
@@ -255,10 +265,18 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   };
   for (const auto& policy : policies) {
     const auto& p = result["policies"][policy];
-    std::printf("%-10s %s %s %s %s\n", policy.c_str(), cell(p["collision_rate"], 16).c_str(),
+    std::printf("%-13s %s %s %s %s\n", policy.c_str(), cell(p["collision_rate"], 16).c_str(),
                 cell(p["goal_rate"], 16).c_str(), cell(p["mean_time_s"], 18).c_str(),
                 cell(p["min_clearance_m"], 20).c_str());
   }
+  std::printf("collisions, with the rate's 95 %% interval (Wilson):");
+  for (const auto& policy : policies) {
+    const auto& rate = result["policies"][policy]["collision_rate"];
+    std::printf(" %s %ld/%d [%.1f, %.1f] %%", policy.c_str(),
+                std::lround(rate["mean"].get<double>() * trials), trials,
+                100.0 * rate["ci95"][0].get<double>(), 100.0 * rate["ci95"][1].get<double>());
+  }
+  std::printf("\n");
   std::printf(
       "of which walked into (robot 0 moving away from it at > %.2f m/s over the %.1f s "
       "before):",
@@ -272,7 +290,7 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
     const auto& t = result["policies"][policy]["tracking"];
     if (t["position_error_m"].is_null()) continue;
     std::printf(
-        "%-10s missed %.1f %%, position error %.3f m, velocity error %.3f m/s, NEES %.1f (2 "
+        "%-13s missed %.1f %%, position error %.3f m, velocity error %.3f m/s, NEES %.1f (2 "
         "if consistent), phantoms %.3f per cycle\n",
         policy.c_str(), 100.0 * t["missed_fraction"].get<double>(),
         t["position_error_m"].get<double>(), t["velocity_error_mps"].get<double>(),
