@@ -233,10 +233,81 @@ TEST(ObstacleModel, StaleTracksAreRemoved) {
   ASSERT_EQ(h.out.obstacles.size(), 1U);
   const double stale = h.model.parameters().stale_time_s;
   const int silent_cycles = static_cast<int>(stale / h.frame.cycle_time_s);
-  for (int i = 0; i < silent_cycles - 2; ++i) h.cycle();
+  // The camera looks at the place and processes its images, and sees nothing there.
+  auto silent = [&h] {
+    h.features.image_processed = true;
+    h.cycle();
+  };
+  for (int i = 0; i < silent_cycles - 2; ++i) silent();
   EXPECT_EQ(h.out.obstacles.size(), 1U) << "kept while younger than stale_time_s";
-  for (int i = 0; i < 4; ++i) h.cycle();
+  for (int i = 0; i < 4; ++i) silent();
   EXPECT_TRUE(h.out.obstacles.empty());
+}
+
+TEST(ObstacleModel, TrackIsNotMissedWhileNoImageIsProcessed) {
+  // A camera that delivers no image (stopped, or not configured) cannot miss a track: it is
+  // kept until unobserved_stale_time_s, not removed after stale_time_s.
+  auto tracks_after = [](bool image_processed, double silent_s) {
+    Harness h;
+    for (int i = 0; i < 5; ++i) {
+      h.features.obstacles.push_back(Harness::seen(2.5, 0.1));
+      h.cycle();
+    }
+    for (int i = 0; i < static_cast<int>(silent_s / h.frame.cycle_time_s); ++i) {
+      h.features.image_processed = image_processed;
+      h.cycle();
+    }
+    return h.out.obstacles.size();
+  };
+  const ObstacleModelParameters p;
+  const double between = 0.5 * (p.stale_time_s + p.unobserved_stale_time_s);
+  EXPECT_EQ(tracks_after(true, between), 0U) << "seen to be gone";
+  EXPECT_EQ(tracks_after(false, between), 1U) << "not looked at by a working camera";
+  EXPECT_EQ(tracks_after(false, p.unobserved_stale_time_s + 0.1), 0U);
+}
+
+TEST(ObstacleModel, TrackBeyondTheSonarEchoIsNotMissedByTheSonar) {
+  // A robot at 1.0 m in the left cone, seen by the camera, which then looks away. The sonar
+  // reports only each cone's first echo: behind a nearer robot at 0.4 m (its own track, which
+  // the echo keeps updating) it does not see the farther one, so that track stays; in an
+  // empty cone it would have seen it and it goes.
+  auto kept = [](bool nearer_robot) {
+    Harness h;
+    // While the camera sees the far robot, the empty cone's readings are dropouts (nothing
+    // known; else its free space would contradict the camera).
+    auto sonar = [&h, nearer_robot](bool camera_sees) {
+      h.sonar.valid = nearer_robot;
+      h.sonar.side = SonarObstaclePercept::Side::left;
+      h.sonar.bearing_rad = h.sonar.left_axis_rad;
+      h.sonar.distance_m = 0.4;
+      h.sonar.left_free_m = nearer_robot ? 0.4 : (camera_sees ? 0.0 : 1.5);
+      h.sonar.right_free_m = 1.5;
+    };
+    for (int i = 0; i < 5; ++i) {
+      h.color.image_processed = true;  // VC: its error keeps it apart from the echo
+      h.color.obstacles.push_back(Harness::seen(1.0, 0.4));
+      sonar(true);
+      h.cycle();
+    }
+    auto far_id = [&h]() -> int {
+      for (const auto& o : h.out.obstacles)
+        if (o.distance_m > 0.7) return o.id;
+      return -1;
+    };
+    const int id = far_id();
+    EXPECT_GE(id, 0);
+    h.joints.head_yaw_rad = -1.5;
+    const ObstacleModelParameters p;
+    const double between = 0.5 * (p.stale_time_s + p.unobserved_stale_time_s);
+    for (int i = 0; i < static_cast<int>(between / h.frame.cycle_time_s); ++i) {
+      h.color.image_processed = true;
+      sonar(false);
+      h.cycle();
+    }
+    return id >= 0 && far_id() == id;
+  };
+  EXPECT_TRUE(kept(true)) << "hidden behind the nearer echo";
+  EXPECT_FALSE(kept(false)) << "the empty cone saw that it is gone";
 }
 
 TEST(ObstacleModel, TrackOutOfViewIsKeptWhenTheHeadReturnsToIt) {

@@ -163,12 +163,23 @@ ObstacleModel::CueVelocity ObstacleModel::cueVelocity(const Track& track) const 
 bool ObstacleModel::observable(const Eigen::Vector2d& position_m) const {
   const double distance = position_m.norm();
   const double bearing = std::atan2(position_m.y(), position_m.x());
-  const bool camera =
-      distance <= params.camera_range_m &&
+  // No image processed this cycle (a camera scheme that stopped or is not configured): the
+  // camera saw nothing, so it did not miss the track either.
+  const bool camera_running = color->image_processed || features->image_processed;
+  const bool by_camera =
+      camera_running && distance <= params.camera_range_m &&
       std::abs(normalizeAngle(bearing - joints->head_yaw_rad)) <= params.camera_half_fov_rad;
-  const bool sonar =
-      distance <= params.sonar_range_m && std::abs(bearing) <= params.sonar_both_half_width_rad;
-  return camera || sonar;
+  // The sonar reports the first echo of each cone: beyond it (and in a dropout) it sees
+  // nothing, so a track there is not missed by it.
+  auto in_cone = [&](double axis_rad, double free_m) {
+    return free_m > 0.0 &&
+           std::abs(normalizeAngle(bearing - axis_rad)) <= params.sonar_cone_half_width_rad &&
+           distance - params.obstacle_radius_m <= free_m + params.sonar_contradiction_margin_m;
+  };
+  const bool by_sonar =
+      distance <= params.sonar_range_m && (in_cone(sonar->left_axis_rad, sonar->left_free_m) ||
+                                           in_cone(sonar->right_axis_rad, sonar->right_free_m));
+  return by_camera || by_sonar;
 }
 
 double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double radial_std) {

@@ -226,7 +226,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   void bootstrapVelocity(Track& track);
   /// Merges duplicate and occluded tracks into the track they belong to; returns how many.
   int mergeTracks();
-  /// Whether a track at this robot-frame position should be seen by a camera or the sonar.
+  /// Whether a sensor should have seen this track now: inside the view of a camera that
+  /// processed an image this cycle, or inside a sonar cone and not beyond its first echo.
   [[nodiscard]] bool observable(const Eigen::Vector2d& position_m) const;
   [[nodiscard]] CueVelocity cueVelocity(const Track& track) const;
 
