@@ -7,6 +7,7 @@
 #include <deque>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <span>
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
@@ -190,9 +191,14 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       const auto known = [&p](const auto& names) {
         return std::find(std::begin(names), std::end(names), p) != std::end(names);
       };
-      if (!known(kPolicies) && !known(kUpperBounds))
-        throw UsageError("experiment navigation: unknown policy '" + p +
-                         "' (none, sonar, color, mser_sift, fused, oracle, oracle_memory)");
+      if (!known(kPolicies) && !known(kUpperBounds)) {
+        // The names come from the lists, so that a new policy cannot be left out here.
+        std::string names;
+        for (const auto& list :
+             {std::span<const char* const>(kPolicies), std::span<const char* const>(kUpperBounds)})
+          for (const char* name : list) names += (names.empty() ? "" : ", ") + std::string(name);
+        throw UsageError("experiment navigation: unknown policy '" + p + "' (" + names + ")");
+      }
       policies.push_back(p);
     }
   }
