@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "Apps/Common/Arguments.h"
+#include "Apps/Common/CognitionTrace.h"
 #include "Apps/Common/Command.h"
 #include "Framework/Math/Pose2DMath.h"
 #include "Representations/Modeling/TrackedObstacles.h"
@@ -79,7 +80,10 @@ int runDemo(const std::vector<std::string>& argv) {
       .option("seed", "N", "override the scenario's seed", "1")
       .option("duration", "S", "override the scenario's duration in seconds")
       .option("out", "DIR", "output directory", "demo")
-      .option("frames", "K", "save every K-th camera frame of robot 0", "30");
+      .option("frames", "K", "save every K-th camera frame of robot 0", "30")
+      .flag("trace",
+            "robot 0's pose, walk request, tracks, percepts and nearby truth every 0.1 s "
+            "(stderr)");
   if (!args.parse(argv)) return 0;
   const std::filesystem::path root = args.get("config");
   const auto location = sim2d::resolveScenario(root, args.get("scenario"));
@@ -94,6 +98,7 @@ int runDemo(const std::vector<std::string>& argv) {
   if (frames_every <= 0) throw UsageError("demo: --frames must be > 0");
   const std::filesystem::path out = args.get("out");
   std::filesystem::create_directories(out);
+  const bool trace = args.has("trace");
 
   const auto begin = std::chrono::steady_clock::now();
   sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
@@ -111,6 +116,8 @@ int runDemo(const std::vector<std::string>& argv) {
     if (save) sim.requestFrame(robot);
     sim.runCycle();
     auto& blackboard = cognition->blackboard();
+    if (trace && cycle % 3 == 0)
+      printCognitionTrace(stderr, "demo", static_cast<std::uint64_t>(seed), sim, robot);
     if (cycle % 5 == 0) {
       const Pose2D pose = sim.robotPose(robot);
       for (const auto& t : blackboard.get<TrackedObstacles>().obstacles)

@@ -10,15 +10,11 @@
 #include <span>
 
 #include "Apps/Common/Arguments.h"
+#include "Apps/Common/CognitionTrace.h"
 #include "Apps/Common/Command.h"
 #include "Apps/Common/RateInterval.h"
 #include "Apps/Common/TrackingQuality.h"
-#include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Modeling/TrackedObstacles.h"
-#include "Representations/Motion/WalkRequest.h"
-#include "Representations/Perception/ColorObstaclePercept.h"
-#include "Representations/Perception/FeatureObstaclePercept.h"
-#include "Representations/Sensing/SonarObstaclePercept.h"
 #include "Representations/Sim2D/GroundTruth.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
 #include "Sim2D/Simulator.h"
@@ -101,43 +97,8 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
       Blackboard& bb = cognition->blackboard();
       tracking.add(bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
     }
-    if (trace && sim.cognition(robot.id) != nullptr && sim.cycle() % 3 == 0) {
-      // Robot 0 every 0.1 s: pose, walk request, tracks, percepts and the true obstacles within
-      // 2.5 m (robot frame).
-      Blackboard& bb = sim.cognition(robot.id)->blackboard();
-      const Pose2D pose = sim.robotPose(robot.id);
-      const WalkRequest& w = bb.get<WalkRequest>();
-      const double head_yaw = bb.get<JointAngles>().head_yaw_rad;
-      std::fprintf(stderr,
-                   "trace %s %llu t %.1f pose %.2f %.2f %.2f walk %.2f %.2f %.2f head %.2f |",
-                   policy.c_str(), static_cast<unsigned long long>(seed), sim.time_s(),
-                   pose.translation_m.x(), pose.translation_m.y(), pose.rotation_rad, w.vx_mps,
-                   w.vy_mps, w.omega_radps, head_yaw);
-      for (const auto& o : bb.get<TrackedObstacles>().obstacles)
-        std::fprintf(stderr, " T%d(%.2f %.2f v %.2f %.2f u%d s %.2f %.2f a %.1f m%u%s)", o.id,
-                     o.position_m.x(), o.position_m.y(), o.velocity_mps.x(), o.velocity_mps.y(),
-                     o.updates, std::sqrt(o.position_covariance.trace() / 2.0),
-                     std::sqrt(o.velocity_covariance.trace() / 2.0), sim.time_s() - o.last_seen_s,
-                     o.schemes, o.temporally_corrected ? " eq4" : "");
-      std::fprintf(stderr, " |");
-      // This cycle's percepts as robot-frame points: colour (C), MSER-SIFT (M), sonar (S).
-      auto points = [](char scheme, const std::vector<ImageObstacle>& percepts) {
-        for (const auto& o : percepts)
-          std::fprintf(stderr, " %c(%.2f %.2f)", scheme, o.distance_m * std::cos(o.bearing_rad),
-                       o.distance_m * std::sin(o.bearing_rad));
-      };
-      points('C', bb.get<ColorObstaclePercept>().obstacles);
-      points('M', bb.get<FeatureObstaclePercept>().obstacles);
-      if (const auto& us = bb.get<SonarObstaclePercept>(); us.valid)
-        std::fprintf(stderr, " S(%.2f %.2f)", us.distance_m * std::cos(us.bearing_rad),
-                     us.distance_m * std::sin(us.bearing_rad));
-      std::fprintf(stderr, " |");
-      for (const auto& o : bb.get<GroundTruth>().obstacles)
-        if (o.distance_m < 2.5)
-          std::fprintf(stderr, " G%d(%.2f %.2f v %.2f %.2f)", o.id, o.position_m.x(),
-                       o.position_m.y(), o.velocity_mps.x(), o.velocity_mps.y());
-      std::fprintf(stderr, "\n");
-    }
+    if (trace && sim.cycle() % 3 == 0)  // every 0.1 s
+      printCognitionTrace(stderr, policy, seed, sim, robot.id);
     if ((sim.robotPose(robot.id).translation_m - goal).norm() <= robot.target.radius_m) {
       trial.reached = true;
       trial.time_s = sim.time_s();
