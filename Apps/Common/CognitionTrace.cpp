@@ -33,11 +33,12 @@ void printCognitionTrace(std::FILE* out, const std::string& label, std::uint64_t
                  std::sqrt(o.velocity_covariance.trace() / 2.0), sim.time_s() - o.last_seen_s,
                  o.schemes, o.temporally_corrected ? " eq4" : "");
   std::fprintf(out, " |");
-  // This cycle's percepts as robot-frame points: colour (C), MSER-SIFT (M), sonar (S).
+  // This cycle's percepts as robot-frame points: colour (C), MSER-SIFT (M), sonar (S); "C<"
+  // is a distance that is only an upper bound.
   auto points = [out](char scheme, const std::vector<ImageObstacle>& percepts) {
     for (const auto& o : percepts)
-      std::fprintf(out, " %c(%.2f %.2f)", scheme, o.distance_m * std::cos(o.bearing_rad),
-                   o.distance_m * std::sin(o.bearing_rad));
+      std::fprintf(out, " %c%s(%.2f %.2f)", scheme, o.distance_is_upper_bound ? "<" : "",
+                   o.distance_m * std::cos(o.bearing_rad), o.distance_m * std::sin(o.bearing_rad));
   };
   points('C', bb.get<ColorObstaclePercept>().obstacles);
   points('M', bb.get<FeatureObstaclePercept>().obstacles);

@@ -66,8 +66,8 @@ SchemeFrame matchVision(Scheme scheme, const std::vector<ImageObstacle>& detecti
       continue;
     }
     found.insert(best->id);
-    frame.matched.push_back(
-        {scheme, best->id, d.distance_m, d.bearing_rad, best->distance_m, best->bearing_rad});
+    frame.matched.push_back({scheme, best->id, d.distance_m, d.bearing_rad, best->distance_m,
+                             best->bearing_rad, d.distance_is_upper_bound});
   }
   for (int id : found) frame.expected_found += expected.contains(id) ? 1 : 0;
   return frame;

@@ -30,6 +30,7 @@ struct MatchedMeasurement {
   double measured_bearing_rad = 0.0;
   double true_distance_m = 0.0;  ///< to the obstacle's centre
   double true_bearing_rad = 0.0;
+  bool distance_is_upper_bound = false;  ///< ImageObstacle's flag: no distance estimate
 };
 
 /// One frame of one scheme against the truth.

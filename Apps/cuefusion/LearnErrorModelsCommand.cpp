@@ -106,8 +106,10 @@ int runLearnErrorModels(const std::vector<std::string>& argv) {
     for (const auto& f : frames)
       for (const auto& m : f.matched) {
         const auto s = static_cast<std::size_t>(m.scheme);
-        distance[s].push_back({m.measured_distance_m, m.measured_bearing_rad,
-                               m.measured_distance_m - m.true_distance_m});
+        // An upper bound is not a distance estimate; ObstacleModel does not model it with these.
+        if (!m.distance_is_upper_bound)
+          distance[s].push_back({m.measured_distance_m, m.measured_bearing_rad,
+                                 m.measured_distance_m - m.true_distance_m});
         if (m.scheme != Scheme::us)
           bearing[s].push_back({m.measured_distance_m, m.measured_bearing_rad,
                                 normalizeAngle(m.measured_bearing_rad - m.true_bearing_rad)});

@@ -26,6 +26,7 @@ sonar_range_update: true  # a sonar echo no camera grouped with updates a track'
 sonar_range_gate: 6.63  # chi^2 (1 dof, 99 %) of the echo's range against the track
 max_distance_m: 8.0
 min_distance_m: 0.2  # nearer after the bias is removed: inside the robot, dropped and counted
+upper_bound_min_distance_m: 0.3  # a camera distance that is only an upper bound: uniform from touching (0.3) to the bound
 sonar_free_space: true  # camera measurements where the sonar reads empty space are dropped
 sonar_free_trust_m: 1.5  # the paper trusts the sonar to 1.5 m (a real NAO: about 0.7 m)
 sonar_free_cone_margin_rad: 0.1  # the body must reach this far into a cone

@@ -354,6 +354,55 @@ TEST(ObstacleModel, BadMeasurementsAreDroppedAndCounted) {
   EXPECT_TRUE(std::isfinite(h.out.obstacles[0].distance_m));
 }
 
+TEST(ObstacleModel, AnUpperBoundDistanceIsTakenAsUniformUpToTheBound) {
+  Harness h;
+  h.model.setParameters([] {
+    ObstacleModelParameters p;
+    p.min_updates = 1;
+    return p;
+  }());
+  SchemeErrorModels models = SchemeErrorModels::paperDefaults();
+  models[Scheme::vc].distance.offset = -0.1;  // estimates are 10 cm short
+  h.model.setErrorModels(models);
+  ImageObstacle beside = Harness::seen(0.9, 1.1);
+  beside.distance_is_upper_bound = true;
+  h.color.obstacles.push_back(beside);
+  h.cycle();
+  ASSERT_EQ(h.model.lastMeasurements().size(), 1U);
+  const SchemeMeasurement& m = h.model.lastMeasurements()[0];
+  // Uniform between touching (0.3 m) and the bound: mean 0.6 m, mean absolute error 0.15 m;
+  // no learned bias, which describes estimates, is removed.
+  EXPECT_DOUBLE_EQ(m.distance_m, 0.6);
+  EXPECT_DOUBLE_EQ(m.distance_error_m, 0.15);
+  EXPECT_DOUBLE_EQ(m.bearing_rad, 1.1);
+  ASSERT_EQ(h.out.obstacles.size(), 1U);
+  EXPECT_NEAR(h.out.obstacles[0].distance_m, 0.6, 1e-9);
+}
+
+TEST(ObstacleModel, AnUpperBoundDoesNotPullANearTrackOutwardsAsAnEstimateWould) {
+  // A robot 0.4 m beside the camera, tracked; then only VC sees it, cut off by the image's
+  // edges, reporting 0.8 m. As an estimate that drags the track out; as a bound it barely does.
+  auto run = [](bool bound) {
+    Harness h;
+    for (int i = 0; i < 10; ++i) {
+      h.features.obstacles.push_back(Harness::seen(0.4, 1.2));
+      h.cycle();
+    }
+    for (int i = 0; i < 10; ++i) {
+      ImageObstacle cut = Harness::seen(0.8, 1.2);
+      cut.distance_is_upper_bound = bound;
+      h.color.obstacles.push_back(cut);
+      h.cycle();
+    }
+    EXPECT_EQ(h.out.obstacles.size(), 1U);
+    return h.out.obstacles.empty() ? 0.0 : h.out.obstacles[0].distance_m;
+  };
+  const double as_bound = run(true);
+  const double as_estimate = run(false);
+  EXPECT_LT(as_bound, 0.6);
+  EXPECT_GT(as_estimate, 0.65);
+}
+
 TEST(ObstacleModel, DisagreeingSchemesAreNotGrouped) {
   Harness h;
   h.model.setParameters([] {

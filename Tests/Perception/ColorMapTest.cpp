@@ -212,6 +212,40 @@ TEST(RobotColorDetector, ClippedRobotsTakeTheirDistanceFromTheVisibleEnd) {
   EXPECT_NEAR(robots[0].distance_m, 1.8, 0.03);
 }
 
+TEST(RobotColorDetector, ARobotCutOffAtTopBottomAndASideHasOnlyAnUpperBoundDistance) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  // Looking down as when walking: a robot 0.5 m away fills the image from top to bottom.
+  const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.35);
+  // Only a few rows of the synthetic robot's chest band are in view, so its white body lies
+  // further below the coloured parts than the default search window reaches (a rendered robot
+  // also shows its coloured shoulders and arms).
+  RobotColorDetectorParameters near;
+  near.white_search_factor = 30.0;
+  {
+    // Straight ahead its whole width is visible: the width gives an estimate.
+    const auto robots = detectColorRobots(near, syntheticRobot(t, info, 0.5, 0.0), t, info);
+    ASSERT_EQ(robots.size(), 1u);
+    EXPECT_EQ(robots[0].y_px, 0);
+    EXPECT_EQ(robots[0].y_px + robots[0].height_px, info.height_px);
+    EXPECT_FALSE(robots[0].distance_is_upper_bound);
+    EXPECT_NEAR(robots[0].distance_m, 0.5, 0.1);
+  }
+  {
+    // Beside the view's centre it is cut off at the image's side: part of its width only.
+    const auto robots = detectColorRobots(near, syntheticRobot(t, info, 0.5, 0.3), t, info);
+    ASSERT_EQ(robots.size(), 1u);
+    EXPECT_EQ(robots[0].x_px, 0);
+    EXPECT_TRUE(robots[0].distance_is_upper_bound);
+    EXPECT_GT(robots[0].distance_m, 0.5);
+  }
+  {
+    // Far enough for its feet to be in the image: an estimate, not a bound.
+    const auto robots = detectColorRobots(near, syntheticRobot(t, info, 1.5, 0.3), t, info);
+    ASSERT_EQ(robots.size(), 1u);
+    EXPECT_FALSE(robots[0].distance_is_upper_bound);
+  }
+}
+
 TEST(RobotColorDetector, BoxesThatDoNotFitOneRobotAreDroppedAndCounted) {
   const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
   const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.1);

@@ -28,6 +28,7 @@ sonar_range_update: true  # a sonar echo no camera grouped with updates a track'
 sonar_range_gate: 6.63  # chi^2 (1 dof, 99 %) of the echo's range against the track
 max_distance_m: 8.0
 min_distance_m: 0.2  # nearer after the bias is removed: inside the robot, dropped and counted
+upper_bound_min_distance_m: 0.3  # a camera distance that is only an upper bound: uniform from touching (0.3) to the bound
 temporal_cues: true
 temporal_history_s: 3.0
 temporal_min_baseline_m: 0.1

@@ -23,7 +23,8 @@ void ObstacleModel::start(const ModuleContext& context) {
 }
 
 void ObstacleModel::addMeasurement(Scheme scheme, double distance_m, double bearing_rad,
-                                   bool bearing_known, double cone_half_width_rad, int& dropped) {
+                                   bool bearing_known, double cone_half_width_rad, int& dropped,
+                                   bool distance_is_upper_bound) {
   if (!std::isfinite(distance_m) || !std::isfinite(bearing_rad) || distance_m <= 0.0 ||
       distance_m > params.max_distance_m) {
     ++dropped;
@@ -37,6 +38,13 @@ void ObstacleModel::addMeasurement(Scheme scheme, double distance_m, double bear
   m.bearing_known = bearing_known && model.bearing.has_value();
   m.cone_half_width_rad = cone_half_width_rad;
   m.distance_error_m = model.distance.predict(distance_m, bearing_rad);
+  if (distance_is_upper_bound) {
+    // Somewhere between touching and the bound, uniformly: mean and mean absolute error.
+    const double nearest = params.upper_bound_min_distance_m;
+    const double farthest = std::max(distance_m, nearest);
+    m.distance_m = 0.5 * (nearest + farthest);
+    m.distance_error_m = std::max(0.25 * (farthest - nearest), model.distance.min_error);
+  }
   if (m.bearing_known) {
     m.bearing_rad = normalizeAngle(bearing_rad - model.bearing->offset);
     m.bearing_error_rad = model.bearing->predict(distance_m, bearing_rad);
@@ -76,9 +84,11 @@ void ObstacleModel::collectMeasurements(int& dropped, int& contradicted) {
     addMeasurement(Scheme::us, sonar->distance_m, sonar->bearing_rad, false, half, dropped);
   }
   for (const auto& o : color->obstacles)
-    addMeasurement(Scheme::vc, o.distance_m, o.bearing_rad, true, 0.0, dropped);
+    addMeasurement(Scheme::vc, o.distance_m, o.bearing_rad, true, 0.0, dropped,
+                   o.distance_is_upper_bound);
   for (const auto& o : features->obstacles)
-    addMeasurement(Scheme::vm, o.distance_m, o.bearing_rad, true, 0.0, dropped);
+    addMeasurement(Scheme::vm, o.distance_m, o.bearing_rad, true, 0.0, dropped,
+                   o.distance_is_upper_bound);
   const auto before = measurements_.size();
   std::erase_if(measurements_, [&](const SchemeMeasurement& m) { return contradictedBySonar(m); });
   contradicted = static_cast<int>(before - measurements_.size());

@@ -57,6 +57,10 @@ struct ObstacleModelParameters {
   /// Nearer than this after the bias is removed is inside the robot: dropped and counted (a
   /// bias learned for another percept source must not put obstacles at the robot's centre).
   double min_distance_m = 0.2;
+  /// A camera distance that is only an upper bound (ImageObstacle::distance_is_upper_bound) is
+  /// taken as uniform between this (two footprints touching) and the bound: its mean, with the
+  /// uniform's mean absolute error instead of the learned model's (which describes estimates).
+  double upper_bound_min_distance_m = 0.3;
   /// Negative information from the sonar: a camera measurement (VC, VM) inside a cone the sonar
   /// reads as empty, clearly nearer than that cone's free range (its distance minus
   /// sonar_contradiction_sigmas of its expected error, minus the obstacle's radius and the
@@ -121,6 +125,7 @@ struct ObstacleModelParameters {
     v("sonar_range_gate", sonar_range_gate);
     v("max_distance_m", max_distance_m);
     v("min_distance_m", min_distance_m);
+    v("upper_bound_min_distance_m", upper_bound_min_distance_m);
     v("sonar_free_space", sonar_free_space);
     v("sonar_free_trust_m", sonar_free_trust_m);
     v("sonar_free_cone_margin_rad", sonar_free_cone_margin_rad);
@@ -212,7 +217,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   /// Whether the sonar reads the place of this camera measurement as empty (see params).
   [[nodiscard]] bool contradictedBySonar(const SchemeMeasurement& m) const;
   void addMeasurement(Scheme scheme, double distance_m, double bearing_rad, bool bearing_known,
-                      double cone_half_width_rad, int& dropped);
+                      double cone_half_width_rad, int& dropped,
+                      bool distance_is_upper_bound = false);
   /// Radial and tangential std of a fused measurement, inflated by the velocities.
   [[nodiscard]] Eigen::Matrix2d measurementCovariance(const FusedMeasurement& m, double radial_std,
                                                       double obstacle_speed_mps) const;

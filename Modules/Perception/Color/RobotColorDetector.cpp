@@ -157,6 +157,10 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
     if (!distance) {
       const double f = info.fx_px > 0 ? info.fx_px : 1.0;
       distance = f * parameters.robot_width_m / std::max(1, robot.width());
+      // Cut off at a side too, the visible width is only part of the robot: it is nearer.
+      obstacle.distance_is_upper_bound =
+          robot.x0 <= parameters.border_margin_px ||
+          robot.x1 >= segmentation.width_px - 1 - parameters.border_margin_px;
     }
     if (!plausibleRobot(parameters, robot, top_clipped, bottom_clipped, *distance, from_height,
                         from_feet, info)) {
