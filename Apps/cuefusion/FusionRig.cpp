@@ -108,7 +108,7 @@ SchemeFrame matchSonar(const SonarObstaclePercept& percept, const GroundTruth& t
 FusionRig::FusionRig(const std::filesystem::path& config_root, const std::string& config_scenario,
                      PerceptSource source, std::uint64_t seed, int obstacles, double walk_speed_mps,
                      double head_yaw_rad)
-    : config_root_(config_root), source_(source), obstacles_(obstacles) {
+    : config_root_(config_root), source_(source) {
   sim2d::ScenarioSettings s;
   s.name = "fusion-rig";
   s.description = "robot 0 among obstacle robots at known places";

@@ -118,7 +118,6 @@ class FusionRig {
   std::filesystem::path config_root_;
   PerceptSource source_;
   std::unique_ptr<sim2d::Simulator> sim_;
-  int obstacles_ = 0;
 };
 
 /// The config scenario whose modules.yaml selects robot 0's percept providers, and what it is.
