@@ -266,6 +266,34 @@ TEST(ObstacleModel, TrackIsNotMissedWhileNoImageIsProcessed) {
   EXPECT_EQ(tracks_after(false, p.unobserved_stale_time_s + 0.1), 0U);
 }
 
+TEST(ObstacleModel, TrackTooNearForTheCameraIsNotMissedByIt) {
+  // A robot 0.4 m away in the camera's view, seen, then not detected (cut off by the image's
+  // edges) in processed images: nearer than camera_min_range_m the camera cannot miss it.
+  auto tracks_after = [](double min_range_m, double silent_s) {
+    Harness h;
+    h.model.setParameters([min_range_m] {
+      ObstacleModelParameters p;
+      p.camera_min_range_m = min_range_m;
+      return p;
+    }());
+    for (int i = 0; i < 5; ++i) {
+      h.features.obstacles.push_back(Harness::seen(0.4, 0.1));
+      h.cycle();
+    }
+    for (int i = 0; i < static_cast<int>(silent_s / h.frame.cycle_time_s); ++i) {
+      h.features.image_processed = true;
+      h.color.image_processed = true;
+      h.cycle();
+    }
+    return h.out.obstacles.size();
+  };
+  const ObstacleModelParameters p;
+  const double between = 0.5 * (p.stale_time_s + p.unobserved_stale_time_s);
+  EXPECT_EQ(tracks_after(0.45, between), 1U) << "too near to be missed";
+  EXPECT_EQ(tracks_after(0.0, between), 0U) << "a camera that sees at any distance missed it";
+  EXPECT_EQ(tracks_after(0.45, p.unobserved_stale_time_s + 0.1), 0U);
+}
+
 TEST(ObstacleModel, TrackBeyondTheSonarEchoIsNotMissedByTheSonar) {
   // A robot at 1.0 m in the left cone, seen by the camera, which then looks away. The sonar
   // reports only each cone's first echo: behind a nearer robot at 0.4 m (its own track, which

@@ -1,6 +1,7 @@
 // Scenario tests: robot 0 crosses the field among five random walkers with the safe-navigation
-// pipeline (BehaviorControl -> PotentialFieldWalker over ObstacleModel's tracks, oracle
-// vision percepts, simulated sonar) and must reach its goal without any collision.
+// pipeline (BehaviorControl -> PotentialFieldWalker over ObstacleModel's tracks, simulated
+// sonar, and oracle or rendered-image vision percepts) and must reach its goal without any
+// collision.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -29,8 +30,8 @@ std::unique_ptr<sim2d::Simulator> runScenario(const std::string& scenario,
 
 class CrossingOracle : public ::testing::TestWithParam<int> {};
 
-// Issue 5's acceptance test on the oracle percepts (the full pipeline's `crossing` is the demo:
-// too slow for five seeds in CI). Enabled at 4e043c8, where all five seeds pass every predicate
+// Issue 5's acceptance test on the oracle percepts (the full pipeline's is CrossingFullPipeline
+// below). Enabled at 4e043c8, where all five seeds pass every predicate
 // (minimum clearances 0.44 / 0.09 / 0.05 / 0.37 / 0.06 m; about 0.2 s of CPU for the five); the
 // 100-trial rates in docs/results-navigation.md say how often other seeds fail.
 TEST_P(CrossingOracle, ReachesGoalWithoutCollision) {
@@ -44,6 +45,25 @@ TEST_P(CrossingOracle, ReachesGoalWithoutCollision) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, CrossingOracle, ::testing::Values(1, 2, 3, 4, 5));
+
+class CrossingFullPipeline : public ::testing::TestWithParam<int> {};
+
+// Issue 5's acceptance test as the issue names it: `crossing` with the whole pipeline -- rendered
+// 640x480 frames, ColorMap, MSER-SIFT, simulated sonar, ObstacleModel, PotentialFieldWalker --
+// what `make demo` runs for seed 1. About 55 s of CPU per seed. Added in session 8, where all
+// five pass every predicate (minimum clearances 0.31 / 0.20 / 0.14 / 0.35 / 0.14 m); of seeds
+// 1-31, 27 pass (24 before session 8's VC upper bounds and camera minimum range; docs/
+// results-navigation.md, Session 8). A single seed can flip with any change to the walker or
+// the percepts: read a failure against those 31-seed rates.
+TEST_P(CrossingFullPipeline, ReachesGoalWithoutCollision) {
+  const auto sim = runScenario("crossing", "", GetParam());
+  ASSERT_NE(sim->cognition(0), nullptr);
+  for (const auto& p : sim->evaluatePredicates())
+    EXPECT_TRUE(p.passed) << "seed " << GetParam() << ": " << p.predicate.type << ": " << p.detail;
+  EXPECT_EQ(sim->records().front().collisions(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, CrossingFullPipeline, ::testing::Values(1, 2, 3, 4, 5));
 
 class DenseWithPerfectKnowledge : public ::testing::TestWithParam<int> {};
 

@@ -177,7 +177,8 @@ bool ObstacleModel::observable(const Eigen::Vector2d& position_m) const {
   // camera saw nothing, so it did not miss the track either.
   const bool camera_running = color->image_processed || features->image_processed;
   const bool by_camera =
-      camera_running && distance <= params.camera_range_m &&
+      camera_running && distance >= params.camera_min_range_m &&
+      distance <= params.camera_range_m &&
       std::abs(normalizeAngle(bearing - joints->head_yaw_rad)) <= params.camera_half_fov_rad;
   // The sonar reports the first echo of each cone: beyond it (and in a dropout) it sees
   // nothing, so a track there is not missed by it.

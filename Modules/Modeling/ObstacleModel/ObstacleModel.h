@@ -33,7 +33,11 @@ struct ObstacleModelParameters {
   double reacquire_after_s = 0.5;
   double camera_half_fov_rad = 0.42;  ///< horizontal, around the head yaw
   double camera_range_m = 4.0;        ///< obstacles beyond are not expected to be seen
-  double sonar_range_m = 1.2;         ///< centre distance the sonar reliably sees within
+  /// Nearer robots are cut off by the image's edges and mostly go undetected (rendered
+  /// `crossing`: a detection in 30 % of the frames at 0.3-0.4 m, 71 % at 0.4-0.5 m, >= 85 %
+  /// beyond), so the camera does not count them as missed; 0: it sees at any distance.
+  double camera_min_range_m = 0.45;
+  double sonar_range_m = 1.2;  ///< centre distance the sonar reliably sees within
   int max_tracks = 16;
   int min_updates = 2;  ///< tracks are reported after this many updates (confirmed: see above)
   double acceleration_std_mps2 = 0.2;  ///< process noise (walking NAOs accelerate gently)
@@ -106,6 +110,7 @@ struct ObstacleModelParameters {
     v("reacquire_after_s", reacquire_after_s);
     v("camera_half_fov_rad", camera_half_fov_rad);
     v("camera_range_m", camera_range_m);
+    v("camera_min_range_m", camera_min_range_m);
     v("sonar_range_m", sonar_range_m);
     v("max_tracks", max_tracks);
     v("min_updates", min_updates);
