@@ -50,6 +50,13 @@ class Harness {
   TrackedObstacles out;
 };
 
+/// Default parameters, but every track is reported from its first update.
+ObstacleModelParameters reportedAfterOneUpdate() {
+  ObstacleModelParameters p;
+  p.min_updates = 1;
+  return p;
+}
+
 TEST(ObstacleModel, AgreeingSchemesMakeOneTrack) {
   Harness h;
   for (int i = 0; i < 5; ++i) {
@@ -244,54 +251,46 @@ TEST(ObstacleModel, StaleTracksAreRemoved) {
   EXPECT_TRUE(h.out.obstacles.empty());
 }
 
+/// Tracks left after VM saw a robot at `distance_m` (bearing 0.1, in the camera's view) for five
+/// cycles and then nothing for `silent_s`, in cycles with or without a processed image.
+std::size_t tracksAfterSilence(const ObstacleModelParameters& p, double distance_m,
+                               bool image_processed, double silent_s) {
+  Harness h;
+  h.model.setParameters(p);
+  for (int i = 0; i < 5; ++i) {
+    h.features.obstacles.push_back(Harness::seen(distance_m, 0.1));
+    h.cycle();
+  }
+  for (int i = 0; i < static_cast<int>(silent_s / h.frame.cycle_time_s); ++i) {
+    h.features.image_processed = image_processed;
+    h.color.image_processed = image_processed;
+    h.cycle();
+  }
+  return h.out.obstacles.size();
+}
+
 TEST(ObstacleModel, TrackIsNotMissedWhileNoImageIsProcessed) {
   // A camera that delivers no image (stopped, or not configured) cannot miss a track: it is
   // kept until unobserved_stale_time_s, not removed after stale_time_s.
-  auto tracks_after = [](bool image_processed, double silent_s) {
-    Harness h;
-    for (int i = 0; i < 5; ++i) {
-      h.features.obstacles.push_back(Harness::seen(2.5, 0.1));
-      h.cycle();
-    }
-    for (int i = 0; i < static_cast<int>(silent_s / h.frame.cycle_time_s); ++i) {
-      h.features.image_processed = image_processed;
-      h.cycle();
-    }
-    return h.out.obstacles.size();
-  };
   const ObstacleModelParameters p;
   const double between = 0.5 * (p.stale_time_s + p.unobserved_stale_time_s);
-  EXPECT_EQ(tracks_after(true, between), 0U) << "seen to be gone";
-  EXPECT_EQ(tracks_after(false, between), 1U) << "not looked at by a working camera";
-  EXPECT_EQ(tracks_after(false, p.unobserved_stale_time_s + 0.1), 0U);
+  EXPECT_EQ(tracksAfterSilence(p, 2.5, true, between), 0U) << "seen to be gone";
+  EXPECT_EQ(tracksAfterSilence(p, 2.5, false, between), 1U) << "not looked at by a working camera";
+  EXPECT_EQ(tracksAfterSilence(p, 2.5, false, p.unobserved_stale_time_s + 0.1), 0U);
 }
 
 TEST(ObstacleModel, TrackTooNearForTheCameraIsNotMissedByIt) {
   // A robot 0.4 m away in the camera's view, seen, then not detected (cut off by the image's
   // edges) in processed images: nearer than camera_min_range_m the camera cannot miss it.
-  auto tracks_after = [](double min_range_m, double silent_s) {
-    Harness h;
-    h.model.setParameters([min_range_m] {
-      ObstacleModelParameters p;
-      p.camera_min_range_m = min_range_m;
-      return p;
-    }());
-    for (int i = 0; i < 5; ++i) {
-      h.features.obstacles.push_back(Harness::seen(0.4, 0.1));
-      h.cycle();
-    }
-    for (int i = 0; i < static_cast<int>(silent_s / h.frame.cycle_time_s); ++i) {
-      h.features.image_processed = true;
-      h.color.image_processed = true;
-      h.cycle();
-    }
-    return h.out.obstacles.size();
-  };
-  const ObstacleModelParameters p;
-  const double between = 0.5 * (p.stale_time_s + p.unobserved_stale_time_s);
-  EXPECT_EQ(tracks_after(0.45, between), 1U) << "too near to be missed";
-  EXPECT_EQ(tracks_after(0.0, between), 0U) << "a camera that sees at any distance missed it";
-  EXPECT_EQ(tracks_after(0.45, p.unobserved_stale_time_s + 0.1), 0U);
+  ObstacleModelParameters near;
+  near.camera_min_range_m = 0.45;
+  ObstacleModelParameters anywhere;
+  anywhere.camera_min_range_m = 0.0;
+  const double between = 0.5 * (near.stale_time_s + near.unobserved_stale_time_s);
+  EXPECT_EQ(tracksAfterSilence(near, 0.4, true, between), 1U) << "too near to be missed";
+  EXPECT_EQ(tracksAfterSilence(anywhere, 0.4, true, between), 0U)
+      << "a camera that sees at any distance missed it";
+  EXPECT_EQ(tracksAfterSilence(near, 0.4, true, near.unobserved_stale_time_s + 0.1), 0U);
 }
 
 TEST(ObstacleModel, TrackBeyondTheSonarEchoIsNotMissedByTheSonar) {
@@ -384,11 +383,7 @@ TEST(ObstacleModel, BadMeasurementsAreDroppedAndCounted) {
 
 TEST(ObstacleModel, AnUpperBoundDistanceIsTakenAsUniformUpToTheBound) {
   Harness h;
-  h.model.setParameters([] {
-    ObstacleModelParameters p;
-    p.min_updates = 1;
-    return p;
-  }());
+  h.model.setParameters(reportedAfterOneUpdate());
   SchemeErrorModels models = SchemeErrorModels::paperDefaults();
   models[Scheme::vc].distance.offset = -0.1;  // estimates are 10 cm short
   h.model.setErrorModels(models);
@@ -433,11 +428,7 @@ TEST(ObstacleModel, AnUpperBoundDoesNotPullANearTrackOutwardsAsAnEstimateWould) 
 
 TEST(ObstacleModel, DisagreeingSchemesAreNotGrouped) {
   Harness h;
-  h.model.setParameters([] {
-    ObstacleModelParameters p;
-    p.min_updates = 1;
-    return p;
-  }());
+  h.model.setParameters(reportedAfterOneUpdate());
   h.color.obstacles.push_back(Harness::seen(1.0, 0.3));
   h.features.obstacles.push_back(Harness::seen(3.5, -0.3));
   h.cycle();

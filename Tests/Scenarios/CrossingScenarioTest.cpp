@@ -28,6 +28,17 @@ std::unique_ptr<sim2d::Simulator> runScenario(const std::string& scenario,
   return sim;
 }
 
+/// Robot 0 ran its cognition and passed every scenario predicate (goal, no collision,
+/// clearance), and its footprint never touched anything.
+void expectEveryPredicateAndNoContact(sim2d::Simulator& sim, int seed) {
+  ASSERT_NE(sim.cognition(0), nullptr);
+  for (const auto& p : sim.evaluatePredicates())
+    EXPECT_TRUE(p.passed) << "seed " << seed << ": " << p.predicate.type << ": " << p.detail;
+  const auto& record = sim.records().front();
+  EXPECT_EQ(record.collisions(), 0) << "seed " << seed;
+  EXPECT_GT(record.min_clearance_m, 0.0) << "seed " << seed;
+}
+
 class CrossingOracle : public ::testing::TestWithParam<int> {};
 
 // Issue 5's acceptance test on the oracle percepts (the full pipeline's is CrossingFullPipeline
@@ -35,13 +46,7 @@ class CrossingOracle : public ::testing::TestWithParam<int> {};
 // (minimum clearances 0.44 / 0.09 / 0.05 / 0.37 / 0.06 m; about 0.2 s of CPU for the five); the
 // 100-trial rates in docs/results-navigation.md say how often other seeds fail.
 TEST_P(CrossingOracle, ReachesGoalWithoutCollision) {
-  const auto sim = runScenario("crossing-oracle", "", GetParam());
-  ASSERT_NE(sim->cognition(0), nullptr);
-  for (const auto& p : sim->evaluatePredicates())
-    EXPECT_TRUE(p.passed) << "seed " << GetParam() << ": " << p.predicate.type << ": " << p.detail;
-  const auto& record = sim->records().front();
-  EXPECT_EQ(record.collisions(), 0);
-  EXPECT_GT(record.min_clearance_m, 0.0);
+  expectEveryPredicateAndNoContact(*runScenario("crossing-oracle", "", GetParam()), GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, CrossingOracle, ::testing::Values(1, 2, 3, 4, 5));
@@ -56,11 +61,7 @@ class CrossingFullPipeline : public ::testing::TestWithParam<int> {};
 // results-navigation.md, Session 8). A single seed can flip with any change to the walker or
 // the percepts: read a failure against those 31-seed rates.
 TEST_P(CrossingFullPipeline, ReachesGoalWithoutCollision) {
-  const auto sim = runScenario("crossing", "", GetParam());
-  ASSERT_NE(sim->cognition(0), nullptr);
-  for (const auto& p : sim->evaluatePredicates())
-    EXPECT_TRUE(p.passed) << "seed " << GetParam() << ": " << p.predicate.type << ": " << p.detail;
-  EXPECT_EQ(sim->records().front().collisions(), 0);
+  expectEveryPredicateAndNoContact(*runScenario("crossing", "", GetParam()), GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, CrossingFullPipeline, ::testing::Values(1, 2, 3, 4, 5));
