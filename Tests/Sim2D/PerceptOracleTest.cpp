@@ -61,6 +61,20 @@ TEST(PerceptOracle, ReportsVisibleRobotsExactlyWithoutNoise) {
   EXPECT_DOUBLE_EQ(turned.obstacles[0].distance_m, 1.0);
 }
 
+TEST(PerceptOracle, CameraSchemesMissRobotsNearerThanTheirMinimumRange) {
+  PerceptOracleParameters p = exact();
+  p.color.min_range_m = 0.45;
+  Oracle o(p);
+  o.truth.obstacles = {robotAt(1, 0.4, 0.1), robotAt(2, 0.5, -0.1)};
+  ColorObstaclePercept color;
+  o.module.update(color);
+  ASSERT_EQ(color.obstacles.size(), 1U);  // the robot 0.4 m away is too near
+  EXPECT_DOUBLE_EQ(color.obstacles[0].distance_m, 0.5);
+  FeatureObstaclePercept feature;
+  o.module.update(feature);
+  EXPECT_EQ(feature.obstacles.size(), 2U);  // VM keeps its default: any distance
+}
+
 TEST(PerceptOracle, DetectionRateAndNoiseAreStatisticallyRight) {
   PerceptOracleParameters p = exact();
   p.feature.detection_rate = 0.6;

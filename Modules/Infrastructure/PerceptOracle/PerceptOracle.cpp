@@ -37,7 +37,7 @@ std::vector<ImageObstacle> PerceptOracle::camera(const OracleSchemeParameters& s
     // expensive part), which keeps runs deterministic for the same inputs.
     const double detect = unit(rng);
     if (scheme.robots_only && !o.is_robot) continue;
-    if (o.distance_m > scheme.max_range_m) continue;
+    if (o.distance_m > scheme.max_range_m || o.distance_m < scheme.min_range_m) continue;
     if (std::abs(normalizeAngle(o.bearing_rad - joints->head_yaw_rad)) > half_fov) continue;
     if (detect >= scheme.detection_rate) continue;
     const double dn = normal(rng);

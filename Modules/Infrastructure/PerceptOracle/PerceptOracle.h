@@ -21,6 +21,9 @@ struct OracleSchemeParameters {
   double max_range_m = 4.0;
   double field_of_view_rad = 0.8342;  ///< centred on the head yaw (camera schemes)
   bool robots_only = true;            ///< static boxes are not reported
+  /// Camera schemes: nearer obstacles are not reported, as the rendered detectors mostly miss
+  /// robots cut off by the image's edges (ObstacleModel camera_min_range_m); 0: any distance.
+  double min_range_m = 0.0;
   template <class V>
   void visit(V& v) {
     v("detection_rate", detection_rate);
@@ -30,6 +33,7 @@ struct OracleSchemeParameters {
     v("max_range_m", max_range_m);
     v("field_of_view_rad", field_of_view_rad);
     v("robots_only", robots_only);
+    v("min_range_m", min_range_m);
   }
 };
 
