@@ -33,17 +33,18 @@ void ObstacleModel::addMeasurement(Scheme scheme, double distance_m, double bear
   const SchemeErrorModel& model = models_[scheme];
   SchemeMeasurement m;
   m.scheme = scheme;
-  m.distance_m = distance_m - model.distance.offset;  // remove the learned bias
   m.bearing_rad = bearing_rad;
   m.bearing_known = bearing_known && model.bearing.has_value();
   m.cone_half_width_rad = cone_half_width_rad;
-  m.distance_error_m = model.distance.predict(distance_m, bearing_rad);
   if (distance_is_upper_bound) {
     // Somewhere between touching and the bound, uniformly: mean and mean absolute error.
     const double nearest = params.upper_bound_min_distance_m;
     const double farthest = std::max(distance_m, nearest);
     m.distance_m = 0.5 * (nearest + farthest);
     m.distance_error_m = std::max(0.25 * (farthest - nearest), model.distance.min_error);
+  } else {
+    m.distance_m = distance_m - model.distance.offset;  // remove the learned bias
+    m.distance_error_m = model.distance.predict(distance_m, bearing_rad);
   }
   if (m.bearing_known) {
     m.bearing_rad = normalizeAngle(bearing_rad - model.bearing->offset);

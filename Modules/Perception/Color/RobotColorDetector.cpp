@@ -129,6 +129,8 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
     const bool top_clipped = robot.y0 <= parameters.border_margin_px;
     const bool bottom_clipped =
         robot.y1 >= segmentation.height_px - 1 - parameters.border_margin_px;
+    const bool side_clipped = robot.x0 <= parameters.border_margin_px ||
+                              robot.x1 >= segmentation.width_px - 1 - parameters.border_margin_px;
     // Every estimate the visible ends allow: from the box height (both ends visible), the
     // feet on the ground (bottom visible), the top of the head at the robot's height (top
     // visible), and from the visible part's height taken as a whole robot (an upper bound of
@@ -158,9 +160,7 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
       const double f = info.fx_px > 0 ? info.fx_px : 1.0;
       distance = f * parameters.robot_width_m / std::max(1, robot.width());
       // Cut off at a side too, the visible width is only part of the robot: it is nearer.
-      obstacle.distance_is_upper_bound =
-          robot.x0 <= parameters.border_margin_px ||
-          robot.x1 >= segmentation.width_px - 1 - parameters.border_margin_px;
+      obstacle.distance_is_upper_bound = side_clipped;
     }
     if (!plausibleRobot(parameters, robot, top_clipped, bottom_clipped, *distance, from_height,
                         from_feet, info)) {
