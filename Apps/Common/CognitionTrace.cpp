@@ -16,8 +16,9 @@ namespace cuefusion::app {
 
 void printCognitionTrace(std::FILE* out, const std::string& label, std::uint64_t seed,
                          sim2d::Simulator& sim, int robot_id) {
+  constexpr std::int64_t kEveryCycles = 3;  // 0.1 s at 30 Hz
   Cognition* cognition = sim.cognition(robot_id);
-  if (cognition == nullptr) return;
+  if (cognition == nullptr || sim.cycle() % kEveryCycles != 0) return;
   Blackboard& bb = cognition->blackboard();
   const Pose2D pose = sim.robotPose(robot_id);
   const WalkRequest& w = bb.get<WalkRequest>();

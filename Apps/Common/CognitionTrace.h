@@ -13,8 +13,9 @@ class Simulator;
 
 namespace cuefusion::app {
 
-/// Prints robot `robot_id`'s line to `out` ("trace LABEL SEED t ..."), robot-frame points; does
-/// nothing for a robot without cognition. Truth is listed for obstacles within 2.5 m.
+/// Call after every cycle: every third one (0.1 s) prints robot `robot_id`'s line to `out`
+/// ("trace LABEL SEED t ..."), robot-frame points; nothing for a robot without cognition. Truth
+/// is listed for obstacles within 2.5 m.
 void printCognitionTrace(std::FILE* out, const std::string& label, std::uint64_t seed,
                          sim2d::Simulator& sim, int robot_id);
 

@@ -116,8 +116,7 @@ int runDemo(const std::vector<std::string>& argv) {
     if (save) sim.requestFrame(robot);
     sim.runCycle();
     auto& blackboard = cognition->blackboard();
-    if (trace && cycle % 3 == 0)
-      printCognitionTrace(stderr, "demo", static_cast<std::uint64_t>(seed), sim, robot);
+    if (trace) printCognitionTrace(stderr, "demo", static_cast<std::uint64_t>(seed), sim, robot);
     if (cycle % 5 == 0) {
       const Pose2D pose = sim.robotPose(robot);
       for (const auto& t : blackboard.get<TrackedObstacles>().obstacles)

@@ -97,8 +97,7 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
       Blackboard& bb = cognition->blackboard();
       tracking.add(bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
     }
-    if (trace && sim.cycle() % 3 == 0)  // every 0.1 s
-      printCognitionTrace(stderr, policy, seed, sim, robot.id);
+    if (trace) printCognitionTrace(stderr, policy, seed, sim, robot.id);
     if ((sim.robotPose(robot.id).translation_m - goal).norm() <= robot.target.radius_m) {
       trial.reached = true;
       trial.time_s = sim.time_s();
