@@ -6,4 +6,5 @@ min_reported_position_std_m: 0.01
 min_reported_velocity_std_mps: 0.01
 memory_s: 0.0  # > 0: only what the camera saw in the last memory_s, predicted from the sighting
 camera_half_fov_rad: 0.42
+camera_min_range_m: 0.45  # memory_s > 0: nearer, the camera does not see (as PerceptOracle's min_range_m)
 seed: 1

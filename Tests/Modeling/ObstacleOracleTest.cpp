@@ -94,6 +94,18 @@ TEST(ObstacleOracle, MemoryReportsOnlyWhatTheCameraSawPredictedFromTheSighting) 
   EXPECT_TRUE(h.run(1.2).obstacles.empty());
 }
 
+TEST(ObstacleOracle, MemoryDoesNotSeeRobotsNearerThanTheCameraMinimumRange) {
+  ObstacleOracleParameters params;
+  params.memory_s = 1.0;
+  params.camera_min_range_m = 0.45;
+  ObstacleOracleHarness h(params);
+  h.place(1, {0.4, 0.0}, {0.0, 0.0});  // in the field of view, too near for the camera
+  h.place(2, {0.5, 0.0}, {0.0, 0.0});
+  const TrackedObstacles& t = h.run(0.0);
+  ASSERT_EQ(t.obstacles.size(), 1U);
+  EXPECT_EQ(t.obstacles.front().id, 2);
+}
+
 TEST(ObstacleOracle, InvalidTruthReportsNothingAndIsCounted) {
   ObstacleOracleHarness h;
   h.place(1, {1.0, 0.0}, {0.0, 0.0});

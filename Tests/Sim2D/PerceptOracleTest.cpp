@@ -63,7 +63,9 @@ TEST(PerceptOracle, ReportsVisibleRobotsExactlyWithoutNoise) {
 
 TEST(PerceptOracle, CameraSchemesMissRobotsNearerThanTheirMinimumRange) {
   PerceptOracleParameters p = exact();
-  p.color.min_range_m = 0.45;
+  EXPECT_DOUBLE_EQ(p.color.min_range_m, 0.45);  // by default as blind as the rendered camera
+  EXPECT_DOUBLE_EQ(p.feature.min_range_m, 0.45);
+  p.feature.min_range_m = 0.0;
   Oracle o(p);
   o.truth.obstacles = {robotAt(1, 0.4, 0.1), robotAt(2, 0.5, -0.1)};
   ColorObstaclePercept color;
@@ -72,7 +74,7 @@ TEST(PerceptOracle, CameraSchemesMissRobotsNearerThanTheirMinimumRange) {
   EXPECT_DOUBLE_EQ(color.obstacles[0].distance_m, 0.5);
   FeatureObstaclePercept feature;
   o.module.update(feature);
-  EXPECT_EQ(feature.obstacles.size(), 2U);  // VM keeps its default: any distance
+  EXPECT_EQ(feature.obstacles.size(), 2U);  // 0: any distance
 }
 
 TEST(PerceptOracle, DetectionRateAndNoiseAreStatisticallyRight) {

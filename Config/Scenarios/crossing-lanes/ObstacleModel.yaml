@@ -9,7 +9,7 @@ confirmed_updates: 5
 reacquire_after_s: 0.5  # seen again after this long: the velocity restarts at 0
 camera_half_fov_rad: 0.42  # horizontal, around the head yaw
 camera_range_m: 4.0
-camera_min_range_m: 0.0  # PerceptOracle detects at any distance (the rendered camera does not: Config/Default)
+camera_min_range_m: 0.45  # PerceptOracle, like the rendered camera, reports no robot nearer (its min_range_m)
 sonar_range_m: 1.2
 max_tracks: 16
 min_updates: 2

@@ -24,6 +24,8 @@ struct OracleSchemeParameters {
   /// Camera schemes: nearer obstacles are not reported, as the rendered detectors mostly miss
   /// robots cut off by the image's edges (ObstacleModel camera_min_range_m); 0: any distance.
   double min_range_m = 0.0;
+  /// Where the rendered detectors' detection rate falls off (docs/results-navigation.md).
+  static constexpr double kRenderedCameraMinRangeM = 0.45;
   template <class V>
   void visit(V& v) {
     v("detection_rate", detection_rate);
@@ -40,8 +42,11 @@ struct OracleSchemeParameters {
 /// Parameters of PerceptOracle: one block per scheme (VC, VM, US).
 struct PerceptOracleParameters {
   std::uint64_t seed = 1;
-  OracleSchemeParameters color{0.9, 0.05, 0.15, 0.05, 2.0, 0.8342, true};
-  OracleSchemeParameters feature{0.7, 0.05, 0.1, 0.03, 4.0, 0.8342, true};
+  /// VC and VM are as blind up close as the rendered detectors.
+  OracleSchemeParameters color{
+      0.9, 0.05, 0.15, 0.05, 2.0, 0.8342, true, OracleSchemeParameters::kRenderedCameraMinRangeM};
+  OracleSchemeParameters feature{
+      0.7, 0.05, 0.1, 0.03, 4.0, 0.8342, true, OracleSchemeParameters::kRenderedCameraMinRangeM};
   /// Sonar: field_of_view_rad is each cone's width around the sonar axes below.
   OracleSchemeParameters sonar{0.95, 0.02, 0.05, 0.0, 1.5, 1.0472, false};
   double sonar_left_axis_rad = 0.4363;

@@ -29,7 +29,7 @@ std::vector<ObstacleOracle::Recalled> ObstacleOracle::reported() {
   }
   const Pose2D& robot = truth->robot_pose;
   for (const GroundTruthObstacle& o : truth->obstacles) {
-    if (!reportable(o) ||
+    if (!reportable(o) || o.distance_m < params.camera_min_range_m ||
         std::abs(normalizeAngle(o.bearing_rad - joints->head_yaw_rad)) > params.camera_half_fov_rad)
       continue;
     const Eigen::Rotation2Dd to_field(robot.rotation_rad);

@@ -20,10 +20,12 @@ struct ObstacleOracleParameters {
   double min_reported_position_std_m = 0.01;
   double min_reported_velocity_std_mps = 0.01;
   /// 0: every obstacle in range, always. > 0: only obstacles the camera (camera_half_fov_rad
-  /// around the head yaw, within range_m) saw in the last memory_s, each predicted from its
-  /// last sighting at its then true velocity -- perfect perception limited to the camera's view.
+  /// around the head yaw, from camera_min_range_m to range_m) saw in the last memory_s, each
+  /// predicted from its last sighting at its then true velocity -- perfect perception limited
+  /// to the camera's view.
   double memory_s = 0.0;
   double camera_half_fov_rad = 0.42;
+  double camera_min_range_m = 0.45;  ///< nearer, the camera does not see (as PerceptOracle's)
   int seed = 1;  ///< noise seed (combined with the robot id)
   template <class V>
   void visit(V& v) {
@@ -34,6 +36,7 @@ struct ObstacleOracleParameters {
     v("min_reported_velocity_std_mps", min_reported_velocity_std_mps);
     v("memory_s", memory_s);
     v("camera_half_fov_rad", camera_half_fov_rad);
+    v("camera_min_range_m", camera_min_range_m);
     v("seed", seed);
   }
 };
