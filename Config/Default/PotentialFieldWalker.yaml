@@ -17,9 +17,10 @@ repulsion_gain: 0.04  # Khatib gain: gain * (1/clearance - 1/influence)
 max_repulsion: 4.0  # cap (attraction has magnitude 1)
 detour_lookahead_m: 2.0  # clusters with a larger clearance are ignored
 edge_offset_rad: 0.12  # aim this far beyond a blocking cluster's edge
-release_clearance_m: 1.2  # forget a side when this far away
+release_clearance_m: 0.8  # forget a side when this far away (1.2 before session 9: fewer goals, docs/results-navigation.md)
 max_detour_rad: 2.6  # never aim further from the target than this
 safety_radius_m: 0.34  # centre distance below which the robot backs off
+moving_safety_radius_m: 0.45  # the same for what may be moving (velocity or its std not ~0): backing off before it is nearer than the camera sees (0.45 m) keeps it in view
 back_off_mps: 0.15  # 0: stop instead of backing off
 stagnation_window_s: 2.5  # progress is judged over this time
 stagnation_progress_m: 0.08  # less progress than this is stagnation

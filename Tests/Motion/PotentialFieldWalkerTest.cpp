@@ -320,6 +320,26 @@ TEST(PotentialFieldWalker, BacksOffInsideSafetyRadiusAndStopsWithoutBackOff) {
   EXPECT_EQ(w.omega_radps, 0.0);
 }
 
+TEST(PotentialFieldWalker, BacksOffEarlierFromWhatMayMoveThanFromWhatStandsStill) {
+  Harness h;
+  h.target(3.0, 0.0);
+  const auto& p = h.walker.parameters();
+  ASSERT_GT(p.moving_safety_radius_m, p.safety_radius_m);
+  const double between = 0.5 * (p.safety_radius_m + p.moving_safety_radius_m);
+  h.obstacle(1, between, 0.0);  // standing still: outside the safety radius
+  h.run();
+  EXPECT_FALSE(h.walker.lastStep().safety_stop);
+  h.tracked.obstacles.clear();
+  h.obstacle(1, between, 0.0, 0.0, {0.0, 0.15});  // the same place, walking across
+  const WalkRequest w = h.run();
+  EXPECT_TRUE(h.walker.lastStep().safety_stop);
+  EXPECT_LT(w.vx_mps, 0.0);  // away from it
+  h.tracked.obstacles.clear();
+  h.obstacle(1, between, 0.0, 0.0, {0.0, 0.0}, 0.05);  // no known velocity: it may walk
+  h.run();
+  EXPECT_TRUE(h.walker.lastStep().safety_stop);
+}
+
 TEST(PotentialFieldWalker, StandingRobotBacksOffFromAnIntruder) {
   Harness h;
   h.motion.mode = MotionRequest::Mode::stand;

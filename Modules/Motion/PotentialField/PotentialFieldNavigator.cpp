@@ -13,6 +13,8 @@ namespace cuefusion {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+/// A significant velocity below this is an obstacle standing still.
+constexpr double kMovingMps = 0.02;
 
 bool young(const FieldObstacle& o, const PotentialFieldParameters& p) {
   return o.updates < p.min_track_updates;
@@ -228,7 +230,7 @@ std::vector<PotentialFieldNavigator::Disc> PotentialFieldNavigator::makeDiscs(
         {o.id, o.position_m, base + p.approach_time_s * closing, false, velocity, base});
     // A moving obstacle also blocks where it will be until the robot could get there: its
     // swept path, sampled as discs, so that a crossing robot is passed behind.
-    if (velocity.norm() < 0.02) continue;
+    if (velocity.norm() < kMovingMps) continue;
     const double until_s =
         std::min(p.prediction_time_s, std::max(0.0, distance - base) / p.max_forward_mps);
     const double step = std::max(p.prediction_step_s, 0.05);  // a zero step would never end
@@ -372,10 +374,15 @@ std::optional<NavigationStep> PotentialFieldNavigator::safetyBackOff(
   for (const auto& o : obstacles) {
     if (!finite(o) || young(o, p)) continue;
     const double distance = o.position_m.norm();
-    if (distance >= p.safety_radius_m) continue;
+    // Not only what surely moves: a track whose velocity is uncertain may be walking too.
+    const bool may_move =
+        o.velocity_mps.norm() + majorAxisSigma(o.velocity_covariance) >= kMovingMps;
+    const double radius =
+        may_move ? std::max(p.safety_radius_m, p.moving_safety_radius_m) : p.safety_radius_m;
+    if (distance >= radius) continue;
     const Eigen::Vector2d from =
         distance > 1e-6 ? Eigen::Vector2d(o.position_m / distance) : Eigen::Vector2d::UnitX();
-    away -= from * (p.safety_radius_m - distance + 1e-3);
+    away -= from * (radius - distance + 1e-3);
   }
   if (away.isZero()) return std::nullopt;
   NavigationStep result;
@@ -430,7 +437,7 @@ NavigationStep PotentialFieldNavigator::step(const PotentialFieldParameters& p, 
     if (d.predicted) continue;
     Eigen::Vector2d from = d.centre;  // where the obstacle repels from (robot frame)
     double clearance = d.centre.norm() - d.radius;
-    if (p.predicted_repulsion && d.velocity.norm() >= 0.02) {
+    if (p.predicted_repulsion && d.velocity.norm() >= kMovingMps) {
       // Closest approach of the relative motion within the horizon.
       const Eigen::Vector2d w = d.velocity - attraction_velocity;
       const double t = w.squaredNorm() > 1e-12 ? std::clamp(-d.centre.dot(w) / w.squaredNorm(), 0.0,

@@ -34,10 +34,15 @@ struct PotentialFieldParameters {
   // Detour around obstacles in the way, with a committed side (hysteresis).
   double detour_lookahead_m = 2.0;   ///< clusters with a larger clearance are ignored
   double edge_offset_rad = 0.12;     ///< aim this far beyond a blocking cluster's edge
-  double release_clearance_m = 1.2;  ///< forget a side when this far away
+  double release_clearance_m = 0.8;  ///< forget a side when this far away
   double max_detour_rad = 2.6;       ///< never aim further from the target than this
   // Safety.
   double safety_radius_m = 0.34;  ///< centre distance below which the robot backs off
+  /// The same for an obstacle that may be moving (velocity or its std not ~0; known still
+  /// structure and robots known to stand keep safety_radius_m): backing off before a walker is
+  /// nearer than the camera can see (its minimum range, 0.45 m) keeps it in view
+  /// (docs/results-navigation.md).
+  double moving_safety_radius_m = 0.45;
   double back_off_mps = 0.15;     ///< 0: stop instead of backing off
   // Escape from local minima.
   double stagnation_window_s = 2.5;     ///< progress is judged over this time
@@ -107,6 +112,7 @@ struct PotentialFieldParameters {
     v("release_clearance_m", release_clearance_m);
     v("max_detour_rad", max_detour_rad);
     v("safety_radius_m", safety_radius_m);
+    v("moving_safety_radius_m", moving_safety_radius_m);
     v("back_off_mps", back_off_mps);
     v("stagnation_window_s", stagnation_window_s);
     v("stagnation_progress_m", stagnation_progress_m);
