@@ -43,12 +43,26 @@ struct OracleSchemeParameters {
 struct PerceptOracleParameters {
   std::uint64_t seed = 1;
   /// VC and VM are as blind up close as the rendered detectors.
-  OracleSchemeParameters color{
-      0.9, 0.05, 0.15, 0.05, 2.0, 0.8342, true, OracleSchemeParameters::kRenderedCameraMinRangeM};
-  OracleSchemeParameters feature{
-      0.7, 0.05, 0.1, 0.03, 4.0, 0.8342, true, OracleSchemeParameters::kRenderedCameraMinRangeM};
+  OracleSchemeParameters color{.detection_rate = 0.9,
+                               .false_positive_rate = 0.05,
+                               .distance_noise = 0.15,
+                               .bearing_noise_rad = 0.05,
+                               .max_range_m = 2.0,
+                               .min_range_m = OracleSchemeParameters::kRenderedCameraMinRangeM};
+  OracleSchemeParameters feature{.detection_rate = 0.7,
+                                 .false_positive_rate = 0.05,
+                                 .distance_noise = 0.1,
+                                 .bearing_noise_rad = 0.03,
+                                 .max_range_m = 4.0,
+                                 .min_range_m = OracleSchemeParameters::kRenderedCameraMinRangeM};
   /// Sonar: field_of_view_rad is each cone's width around the sonar axes below.
-  OracleSchemeParameters sonar{0.95, 0.02, 0.05, 0.0, 1.5, 1.0472, false};
+  OracleSchemeParameters sonar{.detection_rate = 0.95,
+                               .false_positive_rate = 0.02,
+                               .distance_noise = 0.05,
+                               .bearing_noise_rad = 0.0,
+                               .max_range_m = 1.5,
+                               .field_of_view_rad = 1.0472,
+                               .robots_only = false};
   double sonar_left_axis_rad = 0.4363;
   double sonar_right_axis_rad = -0.4363;
   double sonar_min_range_m = 0.2;

@@ -26,7 +26,7 @@ struct ObstacleOracleParameters {
   double memory_s = 0.0;
   double camera_half_fov_rad = 0.42;
   double camera_min_range_m = 0.45;  ///< nearer, the camera does not see (as PerceptOracle's)
-  int seed = 1;  ///< noise seed (combined with the robot id)
+  int seed = 1;                      ///< noise seed (combined with the robot id)
   template <class V>
   void visit(V& v) {
     v("range_m", range_m);

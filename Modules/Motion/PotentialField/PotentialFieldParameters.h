@@ -43,7 +43,7 @@ struct PotentialFieldParameters {
   /// nearer than the camera can see (its minimum range, 0.45 m) keeps it in view
   /// (docs/results-navigation.md).
   double moving_safety_radius_m = 0.45;
-  double back_off_mps = 0.15;     ///< 0: stop instead of backing off
+  double back_off_mps = 0.15;  ///< 0: stop instead of backing off
   // Escape from local minima.
   double stagnation_window_s = 2.5;     ///< progress is judged over this time
   double stagnation_progress_m = 0.08;  ///< less progress than this is stagnation
