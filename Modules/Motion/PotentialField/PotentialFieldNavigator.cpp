@@ -13,7 +13,7 @@ namespace cuefusion {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-/// A significant velocity below this is an obstacle standing still.
+/// Speeds below this are standing still.
 constexpr double kMovingMps = 0.02;
 
 bool young(const FieldObstacle& o, const PotentialFieldParameters& p) {
