@@ -1,5 +1,6 @@
 // cuefusion learn error-models: bootstrap learning of the schemes' error models (paper 4.1).
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -8,6 +9,7 @@
 #include "Apps/Common/Command.h"
 #include "Apps/cuefusion/FusionRig.h"
 #include "Framework/Math/Pose2DMath.h"
+#include "Modules/Modeling/ErrorModels/ErrorSampleCsv.h"
 
 namespace cuefusion::app {
 namespace {
@@ -76,7 +78,10 @@ int runLearnErrorModels(const std::vector<std::string>& argv) {
               "samples wrong by more than R times the fitted expected error are gross errors\n"
               "(false or swapped detections), refitted without; 0: keep all",
               "4")
-      .option("out", "FILE", "write here instead of CONFIG/Learned/error_models.yaml");
+      .option("out", "FILE", "write here instead of CONFIG/Learned/error_models.yaml")
+      .option("samples", "FILE",
+              "also write every training sample as CSV (scheme, quantity, measured distance\n"
+              "and bearing, signed error), before outlier rejection");
   if (!args.parse(argv)) return 0;
   const std::filesystem::path root = args.get("config");
   const int seed = args.getInt("seed");
@@ -116,6 +121,19 @@ int runLearnErrorModels(const std::vector<std::string>& argv) {
       }
     if ((pose + 1) % 50 == 0)
       std::cerr << "learn error-models: " << pose + 1 << "/" << poses << " poses\n";
+  }
+
+  if (args.has("samples")) {
+    const std::string path = args.get("samples");
+    std::ofstream csv(path);
+    if (!csv) throw Error(path + ": cannot write");
+    writeErrorSampleCsvHeader(csv);
+    for (Scheme s : all_schemes) {
+      const auto i = static_cast<std::size_t>(s);
+      writeErrorSampleCsvRows(csv, schemeName(s), "distance", distance[i]);
+      if (s != Scheme::us) writeErrorSampleCsvRows(csv, schemeName(s), "bearing", bearing[i]);
+    }
+    if (!csv.flush()) throw Error(path + ": write failed");
   }
 
   SchemeErrorModels models;
