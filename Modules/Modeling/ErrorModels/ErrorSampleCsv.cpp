@@ -1,7 +1,6 @@
 #include "Modules/Modeling/ErrorModels/ErrorSampleCsv.h"
 
 #include <cstdio>
-#include <string>
 
 namespace cuefusion {
 
@@ -11,7 +10,7 @@ void writeErrorSampleCsvHeader(std::ostream& out) {
 
 void writeErrorSampleCsvRows(std::ostream& out, std::string_view scheme, std::string_view quantity,
                              const std::vector<ErrorSample>& samples) {
-  // snprintf, not the stream: the stream's formatting depends on its state and locale.
+  // %.17g reads back exactly, without changing the caller's stream precision.
   char numbers[128];
   for (const auto& s : samples) {
     std::snprintf(numbers, sizeof numbers, "%.17g,%.17g,%.17g", s.distance_m, s.bearing_rad,
