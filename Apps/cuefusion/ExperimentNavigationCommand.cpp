@@ -7,10 +7,13 @@
 #include <deque>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <numbers>
+#include <optional>
 #include <span>
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/CognitionTrace.h"
+#include "Apps/Common/CollisionContext.h"
 #include "Apps/Common/Command.h"
 #include "Apps/Common/RateInterval.h"
 #include "Apps/Common/TrackingQuality.h"
@@ -41,6 +44,7 @@ struct Trial {
   /// -kClosingMps it was moving away and was walked into by a walker that does not avoid.
   double first_closing_mps = 0.0;
   Eigen::Vector2d end_m = Eigen::Vector2d::Zero();  ///< where robot 0 was at the end
+  std::optional<PartnerContext> partner;            ///< the robot touched first, as robot 0 knew it
 };
 
 /// Robot 0 moving away from what it touched faster than this was walked into.
@@ -48,6 +52,28 @@ constexpr double kClosingMps = 0.02;
 /// Cycles before a contact over which robot 0's approach speed is averaged (0.5 s: the
 /// contact's own push is not the approach).
 constexpr std::size_t kClosingWindow = 15;
+
+/// Where a robot touched robot 0, from robot 0's heading: ahead within 60°, behind beyond 120°.
+const char* sideOf(const PartnerContext& partner) {
+  const double degrees = std::abs(partner.bearing_rad) * 180.0 / std::numbers::pi;
+  return degrees <= 60.0 ? "ahead" : degrees <= 120.0 ? "beside" : "behind";
+}
+
+/// The per-trial line's account of the robot touched first.
+std::string describePartner(const PartnerContext& partner) {
+  char tracked[48];
+  if (!partner.untracked_s)
+    std::snprintf(tracked, sizeof tracked, "never tracked");
+  else if (*partner.untracked_s <= 0.0)
+    std::snprintf(tracked, sizeof tracked, "tracked at contact");
+  else
+    std::snprintf(tracked, sizeof tracked, "last tracked %.1f s before", *partner.untracked_s);
+  char text[160];
+  std::snprintf(text, sizeof text, ", %s at %+.0f deg, %s, nearer than the camera sees for %.1f s",
+                sideOf(partner), partner.bearing_rad * 180.0 / std::numbers::pi, tracked,
+                partner.too_near_s);
+  return text;
+}
 
 /// Mean and (population) standard deviation.
 nlohmann::json stat(const std::vector<double>& values) {
@@ -76,9 +102,15 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   Trial trial;
   std::deque<Eigen::Vector2d> recent{sim.robotPose(robot.id).translation_m};  // oldest first
   bool contact_seen = false;
+  CollisionContext context;
   while (!sim.finished()) {
     sim.runCycle();
     const Eigen::Vector2d position = sim.robotPose(robot.id).translation_m;
+    Cognition* cognition = sim.cognition(robot.id);
+    if (cognition != nullptr) {
+      Blackboard& bb = cognition->blackboard();
+      context.add(sim.time_s(), bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
+    }
     if (const sim2d::ContactEvent* first = sim.records().front().firstCollision();
         first != nullptr && !contact_seen) {
       contact_seen = true;
@@ -87,13 +119,15 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
           (sim2d::Simulator::kCycle_s *
            static_cast<double>(std::max<std::size_t>(recent.size() - 1, 1)));
       Eigen::Vector2d towards = velocity.normalized();
-      if (first->partner.kind == sim2d::EntityKind::robot)
+      if (first->partner.kind == sim2d::EntityKind::robot) {
         towards = (sim.robotPose(first->partner.id).translation_m - position).normalized();
+        trial.partner = context.partner(first->partner.id);
+      }
       trial.first_closing_mps = velocity.norm() > 0.0 ? velocity.dot(towards) : 0.0;
     }
     recent.push_back(position);
     if (recent.size() > kClosingWindow + 1) recent.pop_front();
-    if (Cognition* cognition = sim.cognition(robot.id); cognition != nullptr) {
+    if (cognition != nullptr) {
       Blackboard& bb = cognition->blackboard();
       tracking.add(bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
     }
@@ -177,6 +211,9 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   for (const auto& policy : policies) {
     std::vector<double> collided, walked_into, reached, times, clearances;
     TrackingQuality tracking;
+    // First contacts with a robot: where it was, and whether robot 0 had it (docs/navigation.md).
+    nlohmann::json partners = {
+        {"ahead", 0}, {"beside", 0}, {"behind", 0}, {"untracked_1s", 0}, {"too_near_1s", 0}};
     for (int i = 0; i < trials; ++i) {
       const auto seed = static_cast<std::uint64_t>(first_seed) + static_cast<std::uint64_t>(i);
       const Trial t = runTrial(scenario, root, policy, seed, args.has("trace"), tracking);
@@ -185,6 +222,13 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       reached.push_back(t.reached ? 1.0 : 0.0);
       if (t.reached) times.push_back(t.time_s);
       clearances.push_back(t.min_clearance_m);
+      if (t.partner) {
+        partners[sideOf(*t.partner)] = partners[sideOf(*t.partner)].get<int>() + 1;
+        if (!t.partner->untracked_s || *t.partner->untracked_s > 1.0)
+          partners["untracked_1s"] = partners["untracked_1s"].get<int>() + 1;
+        if (t.partner->too_near_s >= 1.0)
+          partners["too_near_1s"] = partners["too_near_1s"].get<int>() + 1;
+      }
       if (args.has("per-trial"))
         std::fprintf(
             stderr,
@@ -194,7 +238,8 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
             t.collided ? ", COLLISION" : "", t.min_clearance_m, t.end_m.x(), t.end_m.y(),
             t.collided
                 ? (" at " + std::to_string(t.first_collision_s) + " s with " + t.first_partner +
-                   ", robot 0 approaching it at " + std::to_string(t.first_closing_mps) + " m/s")
+                   ", robot 0 approaching it at " + std::to_string(t.first_closing_mps) + " m/s" +
+                   (t.partner ? describePartner(*t.partner) : std::string()))
                       .c_str()
                 : "");
       else if (progress)
@@ -208,7 +253,8 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
     result["policies"][policy] = {
         {"collision_rate", collision_rate},    {"walked_into_rate", stat(walked_into)},
         {"goal_rate", stat(reached)},          {"mean_time_s", stat(times)},
-        {"min_clearance_m", stat(clearances)}, {"tracking", tracking.summary()}};
+        {"min_clearance_m", stat(clearances)}, {"tracking", tracking.summary()},
+        {"robot_collisions", partners}};
   }
   if (args.has("json")) {
     std::cout << result.dump(2) << "\n";
