@@ -1,0 +1,64 @@
+// experiment navigation's account of robot collisions, end to end through the executable.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include <unistd.h>
+
+namespace cuefusion::app {
+namespace {
+
+/// Runs the cuefusion executable; stdout only (stderr to `stderr_path`).
+std::string runCli(const std::string& arguments, const std::filesystem::path& stderr_path) {
+  const std::string command = std::string(CUEFUSION_TEST_BINARY_DIR) + "/bin/cuefusion " +
+                              arguments + " 2>" + stderr_path.string();
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string output;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) output += buffer.data();
+  EXPECT_EQ(pclose(pipe.release()), 0) << command;
+  return output;
+}
+
+TEST(NavigationCollisionAccount, WalkingStraightEveryRobotContactIsUntracked) {
+  // Policy none has no tracker: every robot it touches was never tracked.
+  const auto err = std::filesystem::temp_directory_path() /
+                   ("cuefusion_collision_account_" + std::to_string(getpid()) + ".err");
+  const std::string config = std::string(CUEFUSION_SOURCE_DIR) + "/Config";
+  const auto json = nlohmann::json::parse(
+      runCli("experiment navigation --config " + config +
+                 " --trials 10 --seed 101 --policies none --per-trial --json --quiet",
+             err));
+  const auto& none = json["policies"]["none"];
+  const auto collisions = std::lround(none["collision_rate"]["mean"].get<double>() * 10.0);
+  const auto& robots = none["robot_collisions"];
+  const int sides =
+      robots["ahead"].get<int>() + robots["beside"].get<int>() + robots["behind"].get<int>();
+  ASSERT_GE(collisions, 5) << "walking straight through crossing-dense collides in most trials";
+  EXPECT_GE(sides, 1);
+  EXPECT_LE(sides, collisions);
+  EXPECT_EQ(robots["untracked_1s"].get<int>(), sides);
+  EXPECT_LE(robots["too_near_1s"].get<int>(), sides);
+
+  std::ifstream lines(err);
+  int robot_lines = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("COLLISION") == std::string::npos || line.find("with robot") == std::string::npos)
+      continue;
+    ++robot_lines;
+    EXPECT_NE(line.find("never tracked"), std::string::npos) << line;
+    EXPECT_NE(line.find("nearer than the camera sees for"), std::string::npos) << line;
+  }
+  EXPECT_EQ(robot_lines, sides);
+  std::filesystem::remove(err);
+}
+
+}  // namespace
+}  // namespace cuefusion::app
