@@ -106,10 +106,10 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   while (!sim.finished()) {
     sim.runCycle();
     const Eigen::Vector2d position = sim.robotPose(robot.id).translation_m;
-    Cognition* cognition = sim.cognition(robot.id);
-    if (cognition != nullptr) {
+    if (Cognition* cognition = sim.cognition(robot.id); cognition != nullptr) {
       Blackboard& bb = cognition->blackboard();
       context.add(sim.time_s(), bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
+      tracking.add(bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
     }
     if (const sim2d::ContactEvent* first = sim.records().front().firstCollision();
         first != nullptr && !contact_seen) {
@@ -127,10 +127,6 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
     }
     recent.push_back(position);
     if (recent.size() > kClosingWindow + 1) recent.pop_front();
-    if (cognition != nullptr) {
-      Blackboard& bb = cognition->blackboard();
-      tracking.add(bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
-    }
     if (trace) printCognitionTrace(stderr, policy, seed, sim, robot.id);
     if ((sim.robotPose(robot.id).translation_m - goal).norm() <= robot.target.radius_m) {
       trial.reached = true;
@@ -223,11 +219,10 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       if (t.reached) times.push_back(t.time_s);
       clearances.push_back(t.min_clearance_m);
       if (t.partner) {
-        partners[sideOf(*t.partner)] = partners[sideOf(*t.partner)].get<int>() + 1;
-        if (!t.partner->untracked_s || *t.partner->untracked_s > 1.0)
-          partners["untracked_1s"] = partners["untracked_1s"].get<int>() + 1;
-        if (t.partner->too_near_s >= 1.0)
-          partners["too_near_1s"] = partners["too_near_1s"].get<int>() + 1;
+        auto count = [&](const char* key) { partners[key] = partners[key].get<int>() + 1; };
+        count(sideOf(*t.partner));
+        if (!t.partner->untracked_s || *t.partner->untracked_s > 1.0) count("untracked_1s");
+        if (t.partner->too_near_s >= 1.0) count("too_near_1s");
       }
       if (args.has("per-trial"))
         std::fprintf(

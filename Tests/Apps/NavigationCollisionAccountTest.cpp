@@ -1,41 +1,29 @@
 // experiment navigation's account of robot collisions, end to end through the executable.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include <unistd.h>
 
+#include "Tests/Support/RunCuefusion.h"
+
 namespace cuefusion::app {
 namespace {
-
-/// Runs the cuefusion executable; stdout only (stderr to `stderr_path`).
-std::string runCli(const std::string& arguments, const std::filesystem::path& stderr_path) {
-  const std::string command = std::string(CUEFUSION_TEST_BINARY_DIR) + "/bin/cuefusion " +
-                              arguments + " 2>" + stderr_path.string();
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) output += buffer.data();
-  EXPECT_EQ(pclose(pipe.release()), 0) << command;
-  return output;
-}
 
 TEST(NavigationCollisionAccount, WalkingStraightEveryRobotContactIsUntracked) {
   // Policy none has no tracker: every robot it touches was never tracked.
   const auto err = std::filesystem::temp_directory_path() /
                    ("cuefusion_collision_account_" + std::to_string(getpid()) + ".err");
   const std::string config = std::string(CUEFUSION_SOURCE_DIR) + "/Config";
-  const auto json = nlohmann::json::parse(
-      runCli("experiment navigation --config " + config +
-                 " --trials 10 --seed 101 --policies none --per-trial --json --quiet",
-             err));
+  const auto [status, output] = test::runCuefusion(
+      "experiment navigation --config " + config +
+      " --trials 10 --seed 101 --policies none --per-trial --json --quiet 2>" + err.string());
+  ASSERT_EQ(status, 0) << output;
+  const auto json = nlohmann::json::parse(output);
   const auto& none = json["policies"]["none"];
   const auto collisions = std::lround(none["collision_rate"]["mean"].get<double>() * 10.0);
   const auto& robots = none["robot_collisions"];

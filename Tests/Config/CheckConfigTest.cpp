@@ -1,14 +1,11 @@
 // check-config over the committed configuration, and its errors on broken scenarios.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
-#include <memory>
-
 #include "Apps/Common/ConfigCheck.h"
 #include "Framework/ConfigPaths.h"
 #include "Framework/Module.h"
 #include "Framework/ModuleRegistry.h"
+#include "Tests/Support/RunCuefusion.h"
 #include "Tests/Support/TempConfig.h"
 
 namespace cuefusion {
@@ -43,14 +40,7 @@ using test::TempConfig;
 
 /// Runs the cuefusion executable; returns exit status and stdout+stderr.
 std::pair<int, std::string> runCli(const std::string& arguments) {
-  const std::string command =
-      std::string(CUEFUSION_TEST_BINARY_DIR) + "/bin/cuefusion " + arguments + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) output += buffer.data();
-  const int status = pclose(pipe.release());
-  return {WEXITSTATUS(status), output};
+  return test::runCuefusion(arguments + " 2>&1");
 }
 
 TEST(CheckConfig, EveryCommittedScenarioIsValid) {
