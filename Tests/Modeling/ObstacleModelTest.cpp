@@ -293,6 +293,21 @@ TEST(ObstacleModel, TrackTooNearForTheCameraIsNotMissedByIt) {
   EXPECT_EQ(tracksAfterSilence(near, 0.4, true, near.unobserved_stale_time_s + 0.1), 0U);
 }
 
+TEST(ObstacleModel, UnseenTrackNearTheRobotIsRememberedLonger) {
+  // Out of every sensor's view (no image processed), a track within near_memory_distance_m is
+  // predicted for near_unobserved_stale_time_s, a farther one for unobserved_stale_time_s.
+  ObstacleModelParameters p;
+  p.unobserved_stale_time_s = 1.5;
+  p.near_memory_distance_m = 0.8;
+  p.near_unobserved_stale_time_s = 5.0;
+  EXPECT_EQ(tracksAfterSilence(p, 0.6, false, 3.0), 1U) << "near: still remembered";
+  EXPECT_EQ(tracksAfterSilence(p, 2.5, false, 3.0), 0U) << "far: forgotten after 1.5 s";
+  EXPECT_EQ(tracksAfterSilence(p, 0.6, false, 5.2), 0U) << "near: forgotten after 5 s";
+  ObstacleModelParameters off = p;
+  off.near_memory_distance_m = 0.0;
+  EXPECT_EQ(tracksAfterSilence(off, 0.6, false, 3.0), 0U) << "no near zone: 1.5 s for all";
+}
+
 TEST(ObstacleModel, TrackBeyondTheSonarEchoIsNotMissedByTheSonar) {
   // A robot at 1.0 m in the left cone, seen by the camera, which then looks away. The sonar
   // reports only each cone's first echo: behind a nearer robot at 0.4 m (its own track, which

@@ -4,6 +4,8 @@
 error_models_file: error_models_oracle.yaml
 stale_time_s: 1.0  # this long in a sensor's view without being seen: removed
 unobserved_stale_time_s: 1.5  # outside every sensor's view: predicted this long (4 s: fewer goals, docs/results-navigation.md)
+near_memory_distance_m: 0.8  # nearer than this (a 0.2 m/s walker reaches contact within 2.5 s) ...
+near_unobserved_stale_time_s: 5.0  # ... predicted this long outside every view: fewer collisions beside the robot, docs/results-navigation.md, Session 11
 tentative_stale_time_s: 0.3  # tracks with fewer than confirmed_updates: removed after this unseen
 confirmed_updates: 5
 reacquire_after_s: 0.5  # seen again after this long: the velocity restarts at 0

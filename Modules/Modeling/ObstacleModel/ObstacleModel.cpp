@@ -483,7 +483,9 @@ void ObstacleModel::update(TrackedObstacles& out) {
   }
   std::erase_if(tracks_, [&](const Track& t) {
     const double unseen = now - t.last_seen_s;
-    if (unseen > params.unobserved_stale_time_s) return true;
+    const bool near = t.filter.position().norm() < params.near_memory_distance_m;
+    if (unseen > (near ? params.near_unobserved_stale_time_s : params.unobserved_stale_time_s))
+      return true;
     if (t.updates < params.confirmed_updates && unseen > params.tentative_stale_time_s) return true;
     return t.missed_s > params.stale_time_s;
   });

@@ -25,6 +25,9 @@ struct ObstacleModelParameters {
   /// Tracks outside every sensor's view (camera turned away, beyond the sonar) are predicted
   /// for this long before they are removed: the head sweep must not forget an obstacle.
   double unobserved_stale_time_s = 1.5;
+  /// ... and this long while predicted nearer than near_memory_distance_m (0: no such zone).
+  double near_unobserved_stale_time_s = 1.5;
+  double near_memory_distance_m = 0.0;
   /// Tentative tracks (fewer than confirmed_updates updates) are removed after this long
   /// unseen: one-off false positives must not live on as predicted phantoms.
   double tentative_stale_time_s = 0.3;
@@ -105,6 +108,8 @@ struct ObstacleModelParameters {
     v("error_models_file", error_models_file);
     v("stale_time_s", stale_time_s);
     v("unobserved_stale_time_s", unobserved_stale_time_s);
+    v("near_unobserved_stale_time_s", near_unobserved_stale_time_s);
+    v("near_memory_distance_m", near_memory_distance_m);
     v("tentative_stale_time_s", tentative_stale_time_s);
     v("confirmed_updates", confirmed_updates);
     v("reacquire_after_s", reacquire_after_s);
