@@ -25,9 +25,11 @@ struct ObstacleModelParameters {
   /// Tracks outside every sensor's view (camera turned away, beyond the sonar) are predicted
   /// for this long before they are removed: the head sweep must not forget an obstacle.
   double unobserved_stale_time_s = 1.5;
-  /// ... and this long while predicted nearer than near_memory_distance_m (0: no such zone).
+  /// ... and this long while predicted nearer than near_memory_distance_m: beside the robot,
+  /// too near for the camera and outside the sonar cones, nothing sees a walker that can
+  /// touch the robot within seconds.
   double near_unobserved_stale_time_s = 1.5;
-  double near_memory_distance_m = 0.0;
+  double near_memory_distance_m = 0.0;  ///< the near zone's radius (0: no near zone)
   /// Tentative tracks (fewer than confirmed_updates updates) are removed after this long
   /// unseen: one-off false positives must not live on as predicted phantoms.
   double tentative_stale_time_s = 0.3;
