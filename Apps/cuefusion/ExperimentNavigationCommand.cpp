@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -73,6 +74,36 @@ std::string describePartner(const PartnerContext& partner) {
                 sideOf(partner), partner.bearing_rad * 180.0 / std::numbers::pi, tracked,
                 partner.too_near_s);
   return text;
+}
+
+/// The same seeds under a baseline config, seed by seed (McNemar): the trials in which only one
+/// of the two collides, or reaches the goal, carry the whole difference between them.
+nlohmann::json pairedAgainstBaseline(const std::vector<double>& collided,
+                                     const std::vector<double>& reached,
+                                     const std::vector<Trial>& baseline) {
+  int only_baseline = 0;
+  int only_this = 0;
+  int goal_only_baseline = 0;
+  int goal_only_this = 0;
+  int baseline_collisions = 0;
+  for (std::size_t i = 0; i < baseline.size(); ++i) {
+    const bool collides = collided[i] > 0.5;
+    const bool arrives = reached[i] > 0.5;
+    baseline_collisions += baseline[i].collided ? 1 : 0;
+    only_baseline += baseline[i].collided && !collides ? 1 : 0;
+    only_this += collides && !baseline[i].collided ? 1 : 0;
+    goal_only_baseline += baseline[i].reached && !arrives ? 1 : 0;
+    goal_only_this += arrives && !baseline[i].reached ? 1 : 0;
+  }
+  const int discordant = only_baseline + only_this;
+  // Positive: fewer collisions than the baseline.
+  const double z = discordant > 0 ? (only_baseline - only_this) / std::sqrt(discordant) : 0.0;
+  return {{"baseline_collisions", baseline_collisions},
+          {"only_baseline_collides", only_baseline},
+          {"only_this_collides", only_this},
+          {"z", z},
+          {"only_baseline_reaches_goal", goal_only_baseline},
+          {"only_this_reaches_goal", goal_only_this}};
 }
 
 /// Mean and (population) standard deviation.
@@ -165,6 +196,9 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
               "oracle: perfect obstacle knowledge, oracle_memory: perfect knowledge of what the "
               "camera saw in the last 3 s)",
               "none,sonar,color,mser_sift,fused")
+      .option("baseline-config", "DIR",
+              "also run every trial with this config root and compare seed by seed (JSON "
+              "\"paired\"; the scenario file still comes from --config)")
       .flag("quiet", "no progress on stderr")
       .flag("per-trial", "one line per trial on stderr (seed, outcome, end position)")
       .flag("trace",
@@ -241,6 +275,18 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
         std::fprintf(stderr, "\rnavigation %-9s trial %d/%d", policy.c_str(), i + 1, trials);
     }
     if (progress && !args.has("per-trial")) std::fprintf(stderr, "\n");
+    std::optional<nlohmann::json> paired;
+    if (args.has("baseline-config")) {
+      const std::filesystem::path baseline_root = args.get("baseline-config");
+      TrackingQuality unused;
+      std::vector<Trial> baseline;
+      baseline.reserve(static_cast<std::size_t>(trials));
+      for (int i = 0; i < trials; ++i)
+        baseline.push_back(runTrial(
+            scenario, baseline_root, policy,
+            static_cast<std::uint64_t>(first_seed) + static_cast<std::uint64_t>(i), false, unused));
+      paired = pairedAgainstBaseline(collided, reached, baseline);
+    }
     nlohmann::json collision_rate = stat(collided);
     const auto collisions = static_cast<long>(std::count(collided.begin(), collided.end(), 1.0));
     const RateInterval interval = wilsonInterval(collisions, trials);
@@ -250,6 +296,7 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
         {"goal_rate", stat(reached)},          {"mean_time_s", stat(times)},
         {"min_clearance_m", stat(clearances)}, {"tracking", tracking.summary()},
         {"robot_collisions", partners}};
+    if (paired) result["policies"][policy]["paired"] = *paired;
   }
   if (args.has("json")) {
     std::cout << result.dump(2) << "\n";
@@ -292,6 +339,16 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
     std::printf(" %s %.3f", policy.c_str(),
                 result["policies"][policy]["walked_into_rate"]["mean"].get<double>());
   std::printf("\n");
+  if (args.has("baseline-config")) {
+    std::printf("paired against %s (trials only the baseline / only this collides in):",
+                args.get("baseline-config").c_str());
+    for (const auto& policy : policies) {
+      const auto& p = result["policies"][policy]["paired"];
+      std::printf(" %s %d/%d z %.2f", policy.c_str(), p["only_baseline_collides"].get<int>(),
+                  p["only_this_collides"].get<int>(), p["z"].get<double>());
+    }
+    std::printf("\n");
+  }
   std::printf("tracking of the true robots within 1.2 m (policies with TrackedObstacles):\n");
   for (const auto& policy : policies) {
     const auto& t = result["policies"][policy]["tracking"];
