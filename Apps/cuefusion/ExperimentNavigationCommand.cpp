@@ -44,8 +44,11 @@ struct Trial {
   /// contact (field truth; a static partner counts as approached at robot 0's speed). Below
   /// -kClosingMps it was moving away and was walked into by a walker that does not avoid.
   double first_closing_mps = 0.0;
-  Eigen::Vector2d end_m = Eigen::Vector2d::Zero();  ///< where robot 0 was at the end
+  Eigen::Vector2d end_m = Eigen::Vector2d::Zero();  ///< where robot 0 was at the goal or the end
   std::optional<PartnerContext> partner;            ///< the robot touched first, as robot 0 knew it
+  /// With --stand-at-goal: robot 0 stood at its goal from arrival to the scenario's end.
+  double standing_s = 0.0;
+  bool collided_standing = false;  ///< touched anything but the ball while standing there
 };
 
 /// Robot 0 moving away from what it touched faster than this was walked into.
@@ -119,10 +122,11 @@ nlohmann::json stat(const std::vector<double>& values) {
           {"n", values.size()}};
 }
 
-/// Runs robot 0 through the scenario until it is inside its target zone or time is up.
+/// Runs robot 0 through the scenario until it is inside its target zone or time is up (with
+/// stand_at_goal on to the end, counting contacts after the goal apart).
 Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::path& root,
-               const std::string& policy, std::uint64_t seed, bool trace,
-               TrackingQuality& tracking) {
+               const std::string& policy, std::uint64_t seed, bool trace, TrackingQuality& tracking,
+               bool stand_at_goal = false) {
   sim2d::SimulatorOptions options;
   options.config_root = root;
   options.config_scenario = "navigation-" + policy;
@@ -134,8 +138,10 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   std::deque<Eigen::Vector2d> recent{sim.robotPose(robot.id).translation_m};  // oldest first
   bool contact_seen = false;
   CollisionContext context;
+  double clearance_at_goal_m = 0.0;
   while (!sim.finished()) {
     sim.runCycle();
+    if (trial.reached) continue;  // standing at the goal until the end (--stand-at-goal)
     const Eigen::Vector2d position = sim.robotPose(robot.id).translation_m;
     if (Cognition* cognition = sim.cognition(robot.id); cognition != nullptr) {
       Blackboard& bb = cognition->blackboard();
@@ -162,19 +168,37 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
     if ((sim.robotPose(robot.id).translation_m - goal).norm() <= robot.target.radius_m) {
       trial.reached = true;
       trial.time_s = sim.time_s();
-      break;  // it stands from here on: later bumps are not navigation
+      trial.end_m = position;
+      clearance_at_goal_m = sim.records().front().min_clearance_m;
+      // It stands from here on: later bumps are not navigation (--stand-at-goal counts them
+      // apart).
+      if (!stand_at_goal) break;
     }
   }
   const sim2d::RobotRecord& record = sim.records().front();
-  trial.collided = record.collisions() > 0;
-  trial.min_clearance_m = record.min_clearance_m;
-  if (const sim2d::ContactEvent* first = record.firstCollision()) {
+  // Navigation: the contacts until the goal (all of them when it was not reached).
+  const auto navigating = [&](const sim2d::ContactEvent& c) {
+    return !trial.reached || c.time_s <= trial.time_s;
+  };
+  const auto first = std::find_if(record.contacts.begin(), record.contacts.end(),
+                                  [&](const sim2d::ContactEvent& c) {
+                                    return sim2d::RobotRecord::isCollision(c) && navigating(c);
+                                  });
+  trial.collided = first != record.contacts.end();
+  trial.min_clearance_m = trial.reached ? clearance_at_goal_m : record.min_clearance_m;
+  if (trial.collided) {
     trial.first_collision_s = first->time_s;
     trial.first_partner = sim2d::entityKindName(first->partner.kind);
     if (first->partner.kind == sim2d::EntityKind::robot)
       trial.first_partner += " " + std::to_string(first->partner.id);
   }
-  trial.end_m = sim.robotPose(robot.id).translation_m;
+  if (!trial.reached) trial.end_m = sim.robotPose(robot.id).translation_m;
+  if (trial.reached && stand_at_goal) {
+    trial.standing_s = sim.time_s() - trial.time_s;
+    trial.collided_standing = std::any_of(
+        record.contacts.begin(), record.contacts.end(),
+        [&](const auto& c) { return sim2d::RobotRecord::isCollision(c) && !navigating(c); });
+  }
   return trial;
 }
 
@@ -199,6 +223,11 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       .option("baseline-config", "DIR",
               "also run every trial with this config root and compare seed by seed (JSON "
               "\"paired\"; the scenario file still comes from --config)")
+      .flag(
+          "stand-at-goal",
+          "after reaching the goal robot 0 stands there until the scenario ends (the demo does);\n"
+          "contacts then are counted apart (JSON \"standing\"), the navigation figures are\n"
+          "unchanged")
       .flag("quiet", "no progress on stderr")
       .flag("per-trial", "one line per trial on stderr (seed, outcome, end position)")
       .flag("trace",
@@ -240,13 +269,19 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   const bool progress = !args.has("quiet");
   for (const auto& policy : policies) {
     std::vector<double> collided, walked_into, reached, times, clearances;
+    std::vector<double> collided_standing, standing_times;  // reached trials (--stand-at-goal)
     TrackingQuality tracking;
     // First contacts with a robot: where it was, and whether robot 0 had it (docs/navigation.md).
     nlohmann::json partners = {
         {"ahead", 0}, {"beside", 0}, {"behind", 0}, {"untracked_1s", 0}, {"too_near_1s", 0}};
     for (int i = 0; i < trials; ++i) {
       const auto seed = static_cast<std::uint64_t>(first_seed) + static_cast<std::uint64_t>(i);
-      const Trial t = runTrial(scenario, root, policy, seed, args.has("trace"), tracking);
+      const Trial t = runTrial(scenario, root, policy, seed, args.has("trace"), tracking,
+                               args.has("stand-at-goal"));
+      if (t.reached && args.has("stand-at-goal")) {
+        collided_standing.push_back(t.collided_standing ? 1.0 : 0.0);
+        standing_times.push_back(t.standing_s);
+      }
       collided.push_back(t.collided ? 1.0 : 0.0);
       walked_into.push_back(t.collided && t.first_closing_mps < -kClosingMps ? 1.0 : 0.0);
       reached.push_back(t.reached ? 1.0 : 0.0);
@@ -261,9 +296,10 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       if (args.has("per-trial"))
         std::fprintf(
             stderr,
-            "navigation %-9s seed %3llu: %s%s, clearance %.2f m, end (%.2f, %.2f)"
+            "navigation %-9s seed %3llu: %s%s%s, clearance %.2f m, end (%.2f, %.2f)"
             "%s\n",
             policy.c_str(), static_cast<unsigned long long>(seed), t.reached ? "goal" : "no goal",
+            t.collided_standing ? ", touched while standing there" : "",
             t.collided ? ", COLLISION" : "", t.min_clearance_m, t.end_m.x(), t.end_m.y(),
             t.collided
                 ? (" at " + std::to_string(t.first_collision_s) + " s with " + t.first_partner +
@@ -297,6 +333,10 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
         {"min_clearance_m", stat(clearances)}, {"tracking", tracking.summary()},
         {"robot_collisions", partners}};
     if (paired) result["policies"][policy]["paired"] = *paired;
+    if (args.has("stand-at-goal"))
+      result["policies"][policy]["standing"] = {{"trials", collided_standing.size()},
+                                                {"collision_rate", stat(collided_standing)},
+                                                {"time_s", stat(standing_times)}};
   }
   if (args.has("json")) {
     std::cout << result.dump(2) << "\n";
@@ -346,6 +386,17 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       const auto& p = result["policies"][policy]["paired"];
       std::printf(" %s %d/%d z %.2f", policy.c_str(), p["only_baseline_collides"].get<int>(),
                   p["only_this_collides"].get<int>(), p["z"].get<double>());
+    }
+    std::printf("\n");
+  }
+  if (args.has("stand-at-goal")) {
+    std::printf("standing at the goal until the end (trials that reached it: touched / all):");
+    for (const auto& policy : policies) {
+      const auto& standing = result["policies"][policy]["standing"];
+      const auto n = standing["trials"].get<long>();
+      const double rate =
+          n > 0 ? standing["collision_rate"]["mean"].get<double>() * static_cast<double>(n) : 0.0;
+      std::printf(" %s %ld/%ld", policy.c_str(), std::lround(rate), n);
     }
     std::printf("\n");
   }
