@@ -296,17 +296,17 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
       if (args.has("per-trial"))
         std::fprintf(
             stderr,
-            "navigation %-9s seed %3llu: %s%s%s, clearance %.2f m, end (%.2f, %.2f)"
-            "%s\n",
+            "navigation %-9s seed %3llu: %s%s, clearance %.2f m, end (%.2f, %.2f)"
+            "%s%s\n",
             policy.c_str(), static_cast<unsigned long long>(seed), t.reached ? "goal" : "no goal",
-            t.collided_standing ? ", touched while standing there" : "",
             t.collided ? ", COLLISION" : "", t.min_clearance_m, t.end_m.x(), t.end_m.y(),
             t.collided
                 ? (" at " + std::to_string(t.first_collision_s) + " s with " + t.first_partner +
                    ", robot 0 approaching it at " + std::to_string(t.first_closing_mps) + " m/s" +
                    (t.partner ? describePartner(*t.partner) : std::string()))
                       .c_str()
-                : "");
+                : "",
+            t.collided_standing ? ", touched while standing there" : "");
       else if (progress)
         std::fprintf(stderr, "\rnavigation %-9s trial %d/%d", policy.c_str(), i + 1, trials);
     }
