@@ -8,3 +8,5 @@ memory_s: 0.0  # > 0: only what the camera saw in the last memory_s, predicted f
 camera_half_fov_rad: 0.42
 camera_min_range_m: 0.45  # memory_s > 0: nearer, the camera does not see (as PerceptOracle's min_range_m)
 seed: 1
+direction_sectors: 36  # direction_unseen_s: memory_s 0 knows every direction (all 0), else what the camera looked at
+direction_unseen_cap_s: 30.0

@@ -39,6 +39,10 @@ struct TrackedObstacles {
   long contradicted_total = 0;        ///< ... since start-up
   int temporal_corrections = 0;       ///< distances corrected by Eq. 4 this cycle
   int rejected_temporal_cues = 0;     ///< Eq. 4 pairs refused this cycle (noise parallax, gate)
+  /// Seconds since a sensor last looked in each direction, per equal sector around the robot
+  /// (robot frame; sector k centred at bearing -pi + (k + 0.5) * 2 pi / size), capped; empty
+  /// when the provider does not know. A direction unseen for long may hold an unknown walker.
+  std::vector<double> direction_unseen_s;
 };
 
 CUEFUSION_PERSISTENT_REPRESENTATION(TrackedObstacles);

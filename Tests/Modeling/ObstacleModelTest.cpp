@@ -377,6 +377,44 @@ TEST(ObstacleModel, TrackOutOfViewIsKeptWhenTheHeadReturnsToIt) {
   EXPECT_EQ(h.out.obstacles[0].updates, 11);
 }
 
+TEST(ObstacleModel, ReportsHowLongEachDirectionWentUnlookedAt) {
+  // The camera looks where the head points (when it processes an image), each sonar cone
+  // where it reads; behind the robot nothing looks.
+  Harness h;
+  h.joints.head_yaw_rad = 1.2;  // head turned left
+  h.color.image_processed = true;
+  h.sonar.left_free_m = 1.5;  // left cone read, right cone dropped out
+  h.sonar.right_free_m = 0.0;
+  h.cycle();
+  const auto ages = [&](double bearing_rad) {
+    const auto& a = h.out.direction_unseen_s;
+    return a[static_cast<std::size_t>(directionSector(bearing_rad, static_cast<int>(a.size())))];
+  };
+  const ObstacleModelParameters p;
+  ASSERT_EQ(h.out.direction_unseen_s.size(), static_cast<std::size_t>(p.direction_sectors));
+  EXPECT_EQ(ages(1.2), 0.0);                         // the camera
+  EXPECT_EQ(ages(0.44), 0.0);                        // the left cone
+  EXPECT_EQ(ages(-0.44), p.direction_unseen_cap_s);  // the right cone read nothing
+  EXPECT_EQ(ages(3.0), p.direction_unseen_cap_s);    // behind
+  for (int i = 0; i < 30; ++i) h.cycle();            // one second without an image or a reading
+  EXPECT_NEAR(ages(1.2), 30 * h.frame.cycle_time_s, 1e-9);
+  // The robot turns left by 1.2 rad: what the camera saw is straight ahead now.
+  h.odometry.pose.rotation_rad = 1.2;
+  h.cycle();
+  EXPECT_NEAR(ages(0.0), 31 * h.frame.cycle_time_s, 1e-9);
+  EXPECT_EQ(ages(1.2), p.direction_unseen_cap_s);
+}
+
+TEST(ObstacleModel, NoDirectionsAreReportedWhenSwitchedOff) {
+  Harness h;
+  ObstacleModelParameters p;
+  p.direction_sectors = 0;
+  h.model.setParameters(p);
+  h.color.image_processed = true;
+  h.cycle();
+  EXPECT_TRUE(h.out.direction_unseen_s.empty());
+}
+
 TEST(ObstacleModel, BadMeasurementsAreDroppedAndCounted) {
   Harness h;
   h.features.obstacles.push_back(Harness::seen(std::nan(""), 0.1));

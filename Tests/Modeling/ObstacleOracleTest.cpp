@@ -106,6 +106,24 @@ TEST(ObstacleOracle, MemoryDoesNotSeeRobotsNearerThanTheCameraMinimumRange) {
   EXPECT_EQ(t.obstacles.front().id, 2);
 }
 
+TEST(ObstacleOracle, DirectionsAreAllKnownWithoutMemoryAndTheCamerasViewWithIt) {
+  ObstacleOracleHarness perfect;
+  const auto& all = perfect.run(1.0).direction_unseen_s;
+  ASSERT_EQ(all.size(), 36U);
+  for (double age : all) EXPECT_EQ(age, 0.0);
+
+  ObstacleOracleParameters params;
+  params.memory_s = 3.0;
+  ObstacleOracleHarness camera(params);
+  camera.joints.head_yaw_rad = 0.0;
+  camera.run(1.0);
+  const auto& ages = camera.run(1.5).direction_unseen_s;
+  ASSERT_EQ(ages.size(), 36U);
+  EXPECT_EQ(ages[static_cast<std::size_t>(directionSector(0.0, 36))], 0.0);
+  EXPECT_EQ(ages[static_cast<std::size_t>(directionSector(3.0, 36))],
+            params.direction_unseen_cap_s);
+}
+
 TEST(ObstacleOracle, InvalidTruthReportsNothingAndIsCounted) {
   ObstacleOracleHarness h;
   h.place(1, {1.0, 0.0}, {0.0, 0.0});

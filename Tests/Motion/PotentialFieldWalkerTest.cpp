@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "Framework/Math/Pose2DMath.h"
@@ -463,6 +464,65 @@ TEST(PotentialFieldWalker, StandingRobotStepsOutOfAnApproachingWalkersPath) {
   // It left the walker's line (x = 0) forwards or backwards, not only sideways.
   EXPECT_GT(std::abs(filtered.path.back().x()), 0.3);
   EXPECT_LT(run(false).min_centre_distance_m, 0.30);  // the plain back-off is caught
+}
+
+/// Makes the harness's robot stand and turn on the spot at 1 rad/s (stand_turn_radps).
+void standAndTurn(Harness& h) {
+  h.motion.mode = MotionRequest::Mode::stand;
+  PotentialFieldParameters p = h.walker.parameters();
+  p.stand_turn_radps = 1.0;
+  h.walker.setParameters(p);
+}
+
+/// Direction ages (36 sectors) all `age_s`, except `old_s` around `bearing_rad` (+-0.2 rad).
+std::vector<double> directionAges(double age_s, double bearing_rad, double old_s) {
+  std::vector<double> ages(36, age_s);
+  for (int k = 0; k < 36; ++k) {
+    const double centre = -std::numbers::pi + (k + 0.5) * 2.0 * std::numbers::pi / 36.0;
+    if (std::abs(normalizeAngle(centre - bearing_rad)) <= 0.2)
+      ages[static_cast<std::size_t>(k)] = old_s;
+  }
+  return ages;
+}
+
+TEST(PotentialFieldWalker, StandingRobotTurnsTowardsWhereNobodyLookedForLong) {
+  Harness h;
+  standAndTurn(h);
+  h.tracked.direction_unseen_s = directionAges(0.5, 2.0, 8.0);  // old on the left, behind
+  WalkRequest w = h.run();
+  EXPECT_EQ(w.vx_mps, 0.0);
+  EXPECT_EQ(w.vy_mps, 0.0);
+  EXPECT_GT(w.omega_radps, 0.5);
+  h.tracked.direction_unseen_s = directionAges(0.5, -2.0, 8.0);  // ... on the right
+  EXPECT_LT(h.run().omega_radps, -0.5);
+  h.tracked.direction_unseen_s = directionAges(0.5, -2.0, 1.5);  // all looked at recently
+  EXPECT_EQ(h.run().omega_radps, 0.0);
+  h.tracked.direction_unseen_s.clear();  // nothing known about the directions: keep turning
+  EXPECT_GT(h.run().omega_radps, 0.5);
+}
+
+TEST(PotentialFieldWalker, StandingRobotDoesNotTurnWhileBackingOffOrWhenTurningIsOff) {
+  Harness h;
+  standAndTurn(h);
+  h.tracked.direction_unseen_s = directionAges(0.5, 2.0, 8.0);
+  h.obstacle(1, 0.25, 0.0);  // an intruder inside the safety radius
+  const WalkRequest w = h.run();
+  EXPECT_TRUE(h.walker.lastStep().safety_stop);
+  EXPECT_LT(w.vx_mps, 0.0);
+  EXPECT_EQ(w.omega_radps, 0.0);
+  Harness still;  // stand_turn_radps 0 (the code's default)
+  still.motion.mode = MotionRequest::Mode::stand;
+  still.tracked.direction_unseen_s = directionAges(0.5, 2.0, 8.0);
+  EXPECT_EQ(still.run().omega_radps, 0.0);
+}
+
+TEST(PotentialFieldWalker, AWalkingRobotDoesNotTurnToLook) {
+  Harness h;
+  standAndTurn(h);
+  h.motion.mode = MotionRequest::Mode::walk_to_target;
+  h.target(2.0, 0.0);
+  h.tracked.direction_unseen_s = directionAges(0.5, 2.0, 8.0);
+  EXPECT_NEAR(h.run().omega_radps, 0.0, 1e-9);  // the target is straight ahead
 }
 
 TEST(PotentialFieldWalker, CrossingWalkersAreAvoidedInClosedLoop) {

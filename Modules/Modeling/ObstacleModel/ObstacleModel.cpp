@@ -194,6 +194,24 @@ bool ObstacleModel::observable(const Eigen::Vector2d& position_m) const {
   return by_camera || by_sonar;
 }
 
+void ObstacleModel::observeDirections() {
+  if (params.direction_sectors <= 0) return;
+  if (!directions_) directions_.emplace(params.direction_sectors);
+  const double heading = odometry->pose.rotation_rad;
+  const double now = frame->time_s;
+  if (color->image_processed || features->image_processed)
+    directions_->observe(heading, joints->head_yaw_rad - params.camera_half_fov_rad,
+                         joints->head_yaw_rad + params.camera_half_fov_rad, now);
+  // A dropout (free 0) is a cone that saw nothing, so it did not look either.
+  auto cone = [&](double axis_rad, double free_m) {
+    if (free_m > 0.0)
+      directions_->observe(heading, axis_rad - params.sonar_cone_half_width_rad,
+                           axis_rad + params.sonar_cone_half_width_rad, now);
+  };
+  cone(sonar->left_axis_rad, sonar->left_free_m);
+  cone(sonar->right_axis_rad, sonar->right_free_m);
+}
+
 double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double radial_std) {
   track.corrected = false;
   if (!params.temporal_cues || !m.bearing_known || track.bearings.empty()) return radial_std;
@@ -523,6 +541,12 @@ void ObstacleModel::update(TrackedObstacles& out) {
   out.dropped_total += dropped;
   out.temporal_corrections = temporal_corrections_;
   out.rejected_temporal_cues = rejected_cues_;
+  observeDirections();
+  if (directions_)
+    out.direction_unseen_s =
+        directions_->unseen(odometry->pose.rotation_rad, now, params.direction_unseen_cap_s);
+  else
+    out.direction_unseen_s.clear();
 }
 
 CUEFUSION_MODULE(ObstacleModel, "Modeling")

@@ -5,6 +5,7 @@
 
 #include "Framework/Module.h"
 #include "Modules/Modeling/ErrorModels/SchemeErrorModels.h"
+#include "Modules/Modeling/Tracking/DirectionMemory.h"
 #include "Modules/Modeling/Tracking/MeasurementGrouping.h"
 #include "Modules/Modeling/Tracking/ObstacleKalmanFilter.h"
 #include "Modules/Modeling/Tracking/TemporalCue.h"
@@ -105,9 +106,15 @@ struct ObstacleModelParameters {
   double velocity_bootstrap_min_dt_s = 0.5;  ///< span of corrected positions for a velocity
   double assumed_velocity_std_mps = 0.02;    ///< Eq. 4 before the velocity is bootstrapped
   double fusion_weight_exponent = 2.0;       ///< Eq. 3 weights ~ 1/error^this (1: paper's wording)
+  /// TrackedObstacles::direction_unseen_s: sectors around the robot (0: not reported) and the
+  /// age they are capped at.
+  int direction_sectors = 36;
+  double direction_unseen_cap_s = 30.0;
   template <class V>
   void visit(V& v) {
     v("error_models_file", error_models_file);
+    v("direction_sectors", direction_sectors);
+    v("direction_unseen_cap_s", direction_unseen_cap_s);
     v("stale_time_s", stale_time_s);
     v("unobserved_stale_time_s", unobserved_stale_time_s);
     v("near_unobserved_stale_time_s", near_unobserved_stale_time_s);
@@ -248,11 +255,15 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   /// processed an image this cycle, or inside a sonar cone and not beyond its first echo.
   [[nodiscard]] bool observable(const Eigen::Vector2d& position_m) const;
   [[nodiscard]] CueVelocity cueVelocity(const Track& track) const;
+  /// Marks the directions the camera (when it processed an image) and the sonar cones (when
+  /// they read) looked at this cycle.
+  void observeDirections();
 
   SchemeErrorModels models_ = SchemeErrorModels::paperDefaults();
   std::vector<SchemeMeasurement> measurements_;
   std::vector<Track> tracks_;
   int next_id_ = 1;
+  std::optional<DirectionMemory> directions_;
   std::optional<Pose2D> last_odometry_;
   std::optional<double> last_time_s_;
   double robot_speed_mps_ = 0.0;

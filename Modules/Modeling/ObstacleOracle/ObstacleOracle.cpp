@@ -53,6 +53,17 @@ std::vector<ObstacleOracle::Recalled> ObstacleOracle::reported() {
   return out;
 }
 
+std::vector<double> ObstacleOracle::unseenDirections() {
+  if (params.direction_sectors <= 0) return {};
+  if (params.memory_s <= 0.0)
+    return std::vector<double>(static_cast<std::size_t>(params.direction_sectors), 0.0);
+  if (!directions_) directions_.emplace(params.direction_sectors);
+  const double heading = truth->robot_pose.rotation_rad;
+  directions_->observe(heading, joints->head_yaw_rad - params.camera_half_fov_rad,
+                       joints->head_yaw_rad + params.camera_half_fov_rad, frame->time_s);
+  return directions_->unseen(heading, frame->time_s, params.direction_unseen_cap_s);
+}
+
 void ObstacleOracle::update(TrackedObstacles& out) {
   out = TrackedObstacles{};
   if (!truth->valid) {
@@ -86,6 +97,7 @@ void ObstacleOracle::update(TrackedObstacles& out) {
     t.confirmed = true;
     out.obstacles.push_back(t);
   }
+  out.direction_unseen_s = unseenDirections();
 }
 
 CUEFUSION_MODULE(ObstacleOracle, "Modeling")

@@ -1,8 +1,10 @@
 #pragma once
 #include <map>
+#include <optional>
 #include <random>
 
 #include "Framework/Module.h"
+#include "Modules/Modeling/Tracking/DirectionMemory.h"
 #include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Modeling/TrackedObstacles.h"
@@ -27,6 +29,11 @@ struct ObstacleOracleParameters {
   double camera_half_fov_rad = 0.42;
   double camera_min_range_m = 0.45;  ///< nearer, the camera does not see (as PerceptOracle's)
   int seed = 1;                      ///< noise seed (combined with the robot id)
+  /// TrackedObstacles::direction_unseen_s: sectors around the robot (0: not reported) and their
+  /// cap. memory_s 0 knows every direction now (all 0); otherwise the camera's view is what
+  /// was looked at.
+  int direction_sectors = 36;
+  double direction_unseen_cap_s = 30.0;
   template <class V>
   void visit(V& v) {
     v("range_m", range_m);
@@ -38,6 +45,8 @@ struct ObstacleOracleParameters {
     v("camera_half_fov_rad", camera_half_fov_rad);
     v("camera_min_range_m", camera_min_range_m);
     v("seed", seed);
+    v("direction_sectors", direction_sectors);
+    v("direction_unseen_cap_s", direction_unseen_cap_s);
   }
 };
 
@@ -75,7 +84,11 @@ class ObstacleOracle : public Module<ObstacleOracleParameters> {
   /// memory_s, predicted since and still within range.
   std::vector<Recalled> reported();
 
+  /// How long each direction has been outside the camera's view (memory_s > 0).
+  std::vector<double> unseenDirections();
+
   std::map<int, Sighting> sightings_;
+  std::optional<DirectionMemory> directions_;
   std::mt19937_64 rng_{1};
   long invalid_truth_cycles_ = 0;
   long dropped_total_ = 0;

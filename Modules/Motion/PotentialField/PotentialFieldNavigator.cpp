@@ -201,11 +201,32 @@ NavigationStep PotentialFieldNavigator::stand(const PotentialFieldParameters& p,
   predict(p, obstacles);
   NavigationStep result;
   if (const auto back_off = safetyBackOff(p, obstacles)) result = *back_off;
-  if (!p.velocity_filter) return result;
   const Eigen::Vector2d wanted(result.command.vx_mps, result.command.vy_mps);
-  const Eigen::Vector2d v = filterVelocity(p, wanted, 0.0, 1.0, result);
-  result.command = clipToWalkLimits({v.x(), v.y(), 0.0}, p);
+  const Eigen::Vector2d v =
+      p.velocity_filter ? filterVelocity(p, wanted, 0.0, 1.0, result) : wanted;
+  const double turn = result.safety_stop || v.norm() >= kMovingMps ? 0.0 : standTurn(p);
+  result.command = clipToWalkLimits({v.x(), v.y(), turn}, p);
   return result;
+}
+
+double PotentialFieldNavigator::standTurn(const PotentialFieldParameters& p) const {
+  if (p.stand_turn_radps <= 0.0) return 0.0;
+  if (unseen_s_.empty()) return p.stand_turn_radps;
+  const int n = static_cast<int>(unseen_s_.size());
+  double oldest = p.stand_unseen_after_s;
+  std::optional<double> towards;
+  for (int k = 0; k < n; ++k) {
+    const double age = unseen_s_[static_cast<std::size_t>(k)];
+    const double bearing = -kPi + (k + 0.5) * 2.0 * kPi / n;
+    // Ties go to the direction nearer ahead (less to turn).
+    if (age > oldest + 1e-9 ||
+        (towards && std::abs(age - oldest) <= 1e-9 && std::abs(bearing) < std::abs(*towards))) {
+      oldest = age;
+      towards = bearing;
+    }
+  }
+  if (!towards) return 0.0;
+  return *towards >= 0.0 ? p.stand_turn_radps : -p.stand_turn_radps;
 }
 
 std::vector<PotentialFieldNavigator::Disc> PotentialFieldNavigator::makeDiscs(

@@ -89,6 +89,11 @@ class PotentialFieldNavigator {
   NavigationStep stand(const PotentialFieldParameters& p,
                        const std::vector<FieldObstacle>& obstacles);
 
+  /// How long each direction around the robot has been unseen (TrackedObstacles::
+  /// direction_unseen_s; empty: unknown): a robot that stands turns to look where nobody has
+  /// for long.
+  void setUnseenDirections(std::vector<double> unseen_s) { unseen_s_ = std::move(unseen_s); }
+
   /// Forgets progress history and escapes (committed sides are kept: they are about
   /// obstacles, not about the target).
   void resetProgress();
@@ -124,8 +129,12 @@ class PotentialFieldNavigator {
   Eigen::Vector2d filterVelocity(const PotentialFieldParameters& p, const Eigen::Vector2d& wanted,
                                  double omega, double speed, NavigationStep& result) const;
 
+  /// A standing robot's turn rate (PotentialFieldParameters::stand_turn_radps).
+  [[nodiscard]] double standTurn(const PotentialFieldParameters& p) const;
+
   std::vector<Disc> discs_;
   std::vector<PredictedObstacle> predicted_;
+  std::vector<double> unseen_s_;
   std::map<int, PassSide> sides_;
   std::deque<std::pair<double, double>> progress_;  ///< (time, target distance)
   std::optional<double> escape_until_s_;

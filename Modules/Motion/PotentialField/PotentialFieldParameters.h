@@ -87,6 +87,12 @@ struct PotentialFieldParameters {
   /// its mean velocity does.
   double vo_velocity_sigmas = 2.0;
   double vo_max_growth_mps = 0.2;  ///< a walking robot's top speed (the walkers': 0.2 m/s)
+  /// A robot that stands and has nothing to evade turns on the spot at this rate towards the
+  /// direction unseen longest (TrackedObstacles::direction_unseen_s), while that is unseen for
+  /// more than stand_unseen_after_s (no direction ages known: it keeps turning), so that its
+  /// camera and sonars look all around and no walker comes unseen from behind; 0: it stands.
+  double stand_turn_radps = 0.0;
+  double stand_unseen_after_s = 2.0;
 
   template <class V>
   void visit(V& v) {
@@ -134,6 +140,8 @@ struct PotentialFieldParameters {
     v("vo_urgent_s", vo_urgent_s);
     v("vo_velocity_sigmas", vo_velocity_sigmas);
     v("vo_max_growth_mps", vo_max_growth_mps);
+    v("stand_turn_radps", stand_turn_radps);
+    v("stand_unseen_after_s", stand_unseen_after_s);
     v("boundary_half_x_m", boundary_half_x_m);
     v("boundary_half_y_m", boundary_half_y_m);
     v("boundary_influence_m", boundary_influence_m);

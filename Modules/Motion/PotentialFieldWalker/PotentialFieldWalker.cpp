@@ -83,6 +83,7 @@ void PotentialFieldWalker::update(WalkRequest& out) {
                                 o.velocity_covariance, o.updates});
   addBoundary();
   addGoals();
+  navigator_.setUnseenDirections(obstacles->direction_unseen_s);
   if (motion->mode != MotionRequest::Mode::walk_to_target) {
     // Standing is not an excuse to be walked into: back off from what comes too close.
     navigator_.resetProgress();
