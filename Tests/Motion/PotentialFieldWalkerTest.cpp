@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "Framework/Math/DirectionSectors.h"
 #include "Framework/Math/Pose2DMath.h"
 #include "Modules/Motion/PotentialFieldWalker/PotentialFieldWalker.h"
 
@@ -478,7 +479,7 @@ void standAndTurn(Harness& h) {
 std::vector<double> directionAges(double age_s, double bearing_rad, double old_s) {
   std::vector<double> ages(36, age_s);
   for (int k = 0; k < 36; ++k) {
-    const double centre = -std::numbers::pi + (k + 0.5) * 2.0 * std::numbers::pi / 36.0;
+    const double centre = directionSectorCentre(k, 36);
     if (std::abs(normalizeAngle(centre - bearing_rad)) <= 0.2)
       ages[static_cast<std::size_t>(k)] = old_s;
   }

@@ -5,28 +5,15 @@
 #include <limits>
 #include <numbers>
 
-#include "Framework/Math/Pose2DMath.h"
-
 namespace cuefusion {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
 }
 
-int directionSector(double bearing_rad, int sectors) {
-  const int n = std::max(1, sectors);
-  if (!std::isfinite(bearing_rad)) return 0;
-  const double share = (normalizeAngle(bearing_rad) + kPi) / (2.0 * kPi);  // [0, 1]
-  return std::clamp(static_cast<int>(std::floor(share * n)), 0, n - 1);
-}
-
 DirectionMemory::DirectionMemory(int sectors)
     : last_seen_s_(static_cast<std::size_t>(std::max(1, sectors)),
                    -std::numeric_limits<double>::infinity()) {}
-
-int DirectionMemory::sectorOf(double angle_rad) const {
-  return directionSector(angle_rad, sectors());
-}
 
 void DirectionMemory::observe(double heading_rad, double low_rad, double high_rad, double time_s) {
   if (!std::isfinite(heading_rad) || !std::isfinite(low_rad) || !std::isfinite(high_rad) ||
@@ -36,8 +23,8 @@ void DirectionMemory::observe(double heading_rad, double low_rad, double high_ra
   // Walk the span sector by sector from its low end (wrapping), so that a span narrower than a
   // sector still marks the one or two it overlaps.
   const double span = std::min(high_rad - low_rad, 2.0 * kPi);
-  const int first = sectorOf(heading_rad + low_rad);
-  const int last = sectorOf(heading_rad + low_rad + span);
+  const int first = directionSector(heading_rad + low_rad, n);
+  const int last = directionSector(heading_rad + low_rad + span, n);
   const int count = span >= 2.0 * kPi - 1e-12 ? n : ((last - first + n) % n) + 1;
   for (int k = 0; k < count; ++k) {
     double& seen = last_seen_s_[static_cast<std::size_t>((first + k) % n)];
@@ -49,10 +36,10 @@ std::vector<double> DirectionMemory::unseen(double heading_rad, double time_s, d
   const int n = sectors();
   std::vector<double> ages(static_cast<std::size_t>(n), cap_s);
   if (!std::isfinite(heading_rad) || !std::isfinite(time_s)) return ages;
-  const double width = 2.0 * kPi / n;
   for (int k = 0; k < n; ++k) {
-    const double centre = -kPi + (k + 0.5) * width;  // robot frame
-    const double seen = last_seen_s_[static_cast<std::size_t>(sectorOf(heading_rad + centre))];
+    const double centre = directionSectorCentre(k, n);  // robot frame
+    const double seen =
+        last_seen_s_[static_cast<std::size_t>(directionSector(heading_rad + centre, n))];
     ages[static_cast<std::size_t>(k)] = std::clamp(time_s - seen, 0.0, cap_s);
   }
   return ages;

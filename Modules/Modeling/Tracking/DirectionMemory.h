@@ -1,6 +1,8 @@
 #pragma once
 #include <vector>
 
+#include "Framework/Math/DirectionSectors.h"
+
 namespace cuefusion {
 
 /// When a sensor last looked in each direction around the robot: equal sectors fixed in the
@@ -18,20 +20,13 @@ class DirectionMemory {
   void observe(double heading_rad, double low_rad, double high_rad, double time_s);
 
   /// Seconds since each robot-frame sector was last looked at, capped at cap_s (never looked
-  /// at: cap_s). Sector k is centred at bearing -pi + (k + 0.5) * 2 pi / size (robot frame).
+  /// at: cap_s), robot-frame sectors as directionSector() numbers them.
   [[nodiscard]] std::vector<double> unseen(double heading_rad, double time_s, double cap_s) const;
 
   [[nodiscard]] int sectors() const { return static_cast<int>(last_seen_s_.size()); }
 
  private:
-  /// The odometry-frame sector holding this odometry-frame angle.
-  [[nodiscard]] int sectorOf(double angle_rad) const;
-
   std::vector<double> last_seen_s_;  ///< per odometry-frame sector; -inf: never
 };
-
-/// The index of the robot-frame sector (of `sectors` around the robot, as DirectionMemory
-/// reports them) that holds this bearing.
-int directionSector(double bearing_rad, int sectors);
 
 }  // namespace cuefusion

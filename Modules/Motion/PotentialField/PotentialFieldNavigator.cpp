@@ -6,6 +6,7 @@
 #include <numbers>
 #include <numeric>
 
+#include "Framework/Math/DirectionSectors.h"
 #include "Framework/Math/Pose2DMath.h"
 
 namespace cuefusion {
@@ -197,27 +198,30 @@ Eigen::Vector2d PotentialFieldNavigator::filterVelocity(const PotentialFieldPara
 }
 
 NavigationStep PotentialFieldNavigator::stand(const PotentialFieldParameters& p,
-                                              const std::vector<FieldObstacle>& obstacles) {
+                                              const std::vector<FieldObstacle>& obstacles,
+                                              std::span<const double> direction_unseen_s) {
   predict(p, obstacles);
   NavigationStep result;
   if (const auto back_off = safetyBackOff(p, obstacles)) result = *back_off;
   const Eigen::Vector2d wanted(result.command.vx_mps, result.command.vy_mps);
   const Eigen::Vector2d v =
       p.velocity_filter ? filterVelocity(p, wanted, 0.0, 1.0, result) : wanted;
-  const double turn = result.safety_stop || v.norm() >= kMovingMps ? 0.0 : standTurn(p);
+  const double turn =
+      result.safety_stop || v.norm() >= kMovingMps ? 0.0 : standTurn(p, direction_unseen_s);
   result.command = clipToWalkLimits({v.x(), v.y(), turn}, p);
   return result;
 }
 
-double PotentialFieldNavigator::standTurn(const PotentialFieldParameters& p) const {
+double PotentialFieldNavigator::standTurn(const PotentialFieldParameters& p,
+                                          std::span<const double> direction_unseen_s) {
   if (p.stand_turn_radps <= 0.0) return 0.0;
-  if (unseen_s_.empty()) return p.stand_turn_radps;
-  const int n = static_cast<int>(unseen_s_.size());
+  if (direction_unseen_s.empty()) return p.stand_turn_radps;
+  const int n = static_cast<int>(direction_unseen_s.size());
   double oldest = p.stand_unseen_after_s;
   std::optional<double> towards;
   for (int k = 0; k < n; ++k) {
-    const double age = unseen_s_[static_cast<std::size_t>(k)];
-    const double bearing = -kPi + (k + 0.5) * 2.0 * kPi / n;
+    const double age = direction_unseen_s[static_cast<std::size_t>(k)];
+    const double bearing = directionSectorCentre(k, n);
     // Ties go to the direction nearer ahead (less to turn).
     if (age > oldest + 1e-9 ||
         (towards && std::abs(age - oldest) <= 1e-9 && std::abs(bearing) < std::abs(*towards))) {

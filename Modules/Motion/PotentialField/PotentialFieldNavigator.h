@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -85,14 +86,12 @@ class PotentialFieldNavigator {
 
   /// One step of a robot that is to stand: the safety back-off if an obstacle is inside the
   /// safety radius, else standing; either way through the velocity filter, so that a standing
-  /// robot also steps out of an approaching obstacle's path.
+  /// robot also steps out of an approaching obstacle's path. With stand_turn_radps, a robot
+  /// left standing still turns to look where nobody has for long (direction_unseen_s as
+  /// TrackedObstacles reports it; empty: unknown).
   NavigationStep stand(const PotentialFieldParameters& p,
-                       const std::vector<FieldObstacle>& obstacles);
-
-  /// How long each direction around the robot has been unseen (TrackedObstacles::
-  /// direction_unseen_s; empty: unknown): a robot that stands turns to look where nobody has
-  /// for long.
-  void setUnseenDirections(std::vector<double> unseen_s) { unseen_s_ = std::move(unseen_s); }
+                       const std::vector<FieldObstacle>& obstacles,
+                       std::span<const double> direction_unseen_s = {});
 
   /// Forgets progress history and escapes (committed sides are kept: they are about
   /// obstacles, not about the target).
@@ -130,11 +129,11 @@ class PotentialFieldNavigator {
                                  double omega, double speed, NavigationStep& result) const;
 
   /// A standing robot's turn rate (PotentialFieldParameters::stand_turn_radps).
-  [[nodiscard]] double standTurn(const PotentialFieldParameters& p) const;
+  [[nodiscard]] static double standTurn(const PotentialFieldParameters& p,
+                                        std::span<const double> direction_unseen_s);
 
   std::vector<Disc> discs_;
   std::vector<PredictedObstacle> predicted_;
-  std::vector<double> unseen_s_;
   std::map<int, PassSide> sides_;
   std::deque<std::pair<double, double>> progress_;  ///< (time, target distance)
   std::optional<double> escape_until_s_;

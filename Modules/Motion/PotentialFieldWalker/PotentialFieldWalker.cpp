@@ -83,11 +83,10 @@ void PotentialFieldWalker::update(WalkRequest& out) {
                                 o.velocity_covariance, o.updates});
   addBoundary();
   addGoals();
-  navigator_.setUnseenDirections(obstacles->direction_unseen_s);
   if (motion->mode != MotionRequest::Mode::walk_to_target) {
     // Standing is not an excuse to be walked into: back off from what comes too close.
     navigator_.resetProgress();
-    last_step_ = navigator_.stand(params, field_obstacles_);
+    last_step_ = navigator_.stand(params, field_obstacles_, obstacles->direction_unseen_s);
     out = {last_step_.command.vx_mps, last_step_.command.vy_mps, last_step_.command.omega_radps};
     return;
   }
