@@ -10,6 +10,9 @@ struct SonarObstaclePercept {
   double distance_m = 0.0;
   Side side = Side::none;
   double bearing_rad = 0.0;  ///< centre of the cone(s) that saw it
+  /// The echo came from the blind zone's edge: a sonar reads anything nearer as its minimum
+  /// range, so the obstacle is this near or nearer.
+  bool distance_is_upper_bound = false;
   /// Per cone, how far it is known to be empty this cycle: up to the first echo, or to the
   /// trusted range when nothing echoed; 0 when the reading was a dropout (nothing known).
   double left_free_m = 0.0;

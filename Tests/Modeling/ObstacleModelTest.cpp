@@ -455,6 +455,30 @@ TEST(ObstacleModel, AnUpperBoundDistanceIsTakenAsUniformUpToTheBound) {
   EXPECT_NEAR(h.out.obstacles[0].distance_m, 0.6, 1e-9);
 }
 
+TEST(ObstacleModel, ASonarReadingFromTheBlindZoneIsABoundOnTheCentreDistance) {
+  // The sonar reads the nearest surface; the learned offset (-0.19 m) takes a reading to the
+  // obstacle's centre. At the blind zone's edge (0.2 m) the obstacle is anywhere between
+  // touching (0.3 m) and 0.39 m, not at 0.39 m.
+  auto measured = [](bool bound) {
+    Harness h;
+    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
+    models[Scheme::us].distance.offset = -0.19;
+    h.model.setErrorModels(models);
+    h.sonar.valid = true;
+    h.sonar.distance_m = 0.2;
+    h.sonar.distance_is_upper_bound = bound;
+    h.sonar.side = SonarObstaclePercept::Side::both;
+    h.sonar.bearing_rad = 0.0;
+    h.cycle();
+    EXPECT_EQ(h.model.lastMeasurements().size(), 1U);
+    return h.model.lastMeasurements().empty() ? SchemeMeasurement{} : h.model.lastMeasurements()[0];
+  };
+  const SchemeMeasurement bound = measured(true);
+  EXPECT_NEAR(bound.distance_m, 0.345, 1e-9);
+  EXPECT_NEAR(bound.distance_error_m, 0.0225, 1e-9);
+  EXPECT_NEAR(measured(false).distance_m, 0.39, 1e-9);
+}
+
 TEST(ObstacleModel, AnUpperBoundDoesNotPullANearTrackOutwardsAsAnEstimateWould) {
   // A robot 0.4 m beside the camera, tracked; then only VC sees it, cut off by the image's
   // edges, reporting 0.8 m. As an estimate that drags the track out; as a bound it barely does.

@@ -44,6 +44,23 @@ TEST_F(SonarFixture, BothWhenReadingsAgree) {
   EXPECT_NEAR(p.bearing_rad, 0.0, 1e-12);
 }
 
+TEST_F(SonarFixture, AReadingAtTheBlindZoneEdgeIsOnlyAnUpperBound) {
+  // A sonar reads every echo nearer than its minimum range as the minimum (0.2 m).
+  auto p = run(0.2, 2.5);
+  ASSERT_TRUE(p.valid);
+  EXPECT_EQ(p.side, SonarObstaclePercept::Side::left);
+  EXPECT_DOUBLE_EQ(p.distance_m, 0.2);
+  EXPECT_TRUE(p.distance_is_upper_bound);
+  p = run(0.21, 2.5);
+  EXPECT_FALSE(p.distance_is_upper_bound);
+  // Both cones: the nearer reading decides.
+  p = run(0.3, 0.2);
+  EXPECT_EQ(p.side, SonarObstaclePercept::Side::both);
+  EXPECT_TRUE(p.distance_is_upper_bound);
+  p = run(0.3, 0.35);
+  EXPECT_FALSE(p.distance_is_upper_bound);
+}
+
 TEST_F(SonarFixture, BeyondRangeIsNoObstacleAndNotAnError) {
   const auto p = run(1.6, 2.55);
   EXPECT_FALSE(p.valid);

@@ -124,6 +124,14 @@ TEST(PerceptOracle, SonarSideAndSurfaceDistance) {
   ASSERT_TRUE(left.valid);
   EXPECT_EQ(left.side, SonarObstaclePercept::Side::left);
   EXPECT_DOUBLE_EQ(left.distance_m, 0.85);
+  EXPECT_FALSE(left.distance_is_upper_bound);
+  // Nearer than the blind zone: the reading is the zone's edge, only an upper bound.
+  o.truth.obstacles = {robotAt(1, 0.32, 0.0)};
+  SonarObstaclePercept touching;
+  o.module.update(touching);
+  ASSERT_TRUE(touching.valid);
+  EXPECT_DOUBLE_EQ(touching.distance_m, PerceptOracleParameters{}.sonar_min_range_m);
+  EXPECT_TRUE(touching.distance_is_upper_bound);
   o.truth.obstacles = {robotAt(1, 1.0, 0.0)};
   SonarObstaclePercept both;
   o.module.update(both);

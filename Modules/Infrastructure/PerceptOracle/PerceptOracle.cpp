@@ -126,6 +126,7 @@ void PerceptOracle::update(SonarObstaclePercept& out) {
   }
   out.distance_m =
       std::max(params.sonar_min_range_m, out.distance_m * (1.0 + scheme.distance_noise * noise));
+  out.distance_is_upper_bound = out.distance_m <= params.sonar_min_range_m;
 }
 
 CUEFUSION_MODULE(PerceptOracle, "Infrastructure")

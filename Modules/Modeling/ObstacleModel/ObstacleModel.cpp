@@ -37,9 +37,11 @@ void ObstacleModel::addMeasurement(Scheme scheme, double distance_m, double bear
   m.bearing_known = bearing_known && model.bearing.has_value();
   m.cone_half_width_rad = cone_half_width_rad;
   if (distance_is_upper_bound) {
-    // Somewhere between touching and the bound, uniformly: mean and mean absolute error.
+    // Somewhere between touching and the bound, uniformly: mean and mean absolute error. The
+    // sonar reads the nearest surface; its learned offset takes that to the centre.
     const double nearest = params.upper_bound_min_distance_m;
-    const double farthest = std::max(distance_m, nearest);
+    const double bound = scheme == Scheme::us ? distance_m - model.distance.offset : distance_m;
+    const double farthest = std::max(bound, nearest);
     m.distance_m = 0.5 * (nearest + farthest);
     m.distance_error_m = std::max(0.25 * (farthest - nearest), model.distance.min_error);
   } else {
@@ -82,7 +84,8 @@ void ObstacleModel::collectMeasurements(int& dropped, int& contradicted) {
     const double half = sonar->side == SonarObstaclePercept::Side::both
                             ? params.sonar_both_half_width_rad
                             : params.sonar_cone_half_width_rad;
-    addMeasurement(Scheme::us, sonar->distance_m, sonar->bearing_rad, false, half, dropped);
+    addMeasurement(Scheme::us, sonar->distance_m, sonar->bearing_rad, false, half, dropped,
+                   sonar->distance_is_upper_bound);
   }
   for (const auto& o : color->obstacles)
     addMeasurement(Scheme::vc, o.distance_m, o.bearing_rad, true, 0.0, dropped,

@@ -49,6 +49,8 @@ void SonarModel::update(SonarObstaclePercept& out) {
     out.distance_m = sonar->right_distance_m;
     out.bearing_rad = params.right_axis_rad;
   }
+  out.distance_is_upper_bound =
+      out.distance_m <= params.min_range_m + params.blind_edge_tolerance_m;
 }
 
 CUEFUSION_MODULE(SonarModel, "Sensing")

@@ -12,6 +12,9 @@ struct SonarModelParameters {
   double left_axis_rad = 0.4363;  ///< 25 deg left of forward
   double right_axis_rad = -0.4363;
   double both_tolerance_m = 0.15;  ///< left and right within this: one obstacle ahead
+  /// A reading within this of min_range_m is the blind zone's edge (nearer echoes read as the
+  /// minimum): the distance is only an upper bound.
+  double blind_edge_tolerance_m = 0.005;
   template <class V>
   void visit(V& v) {
     v("min_range_m", min_range_m);
@@ -19,6 +22,7 @@ struct SonarModelParameters {
     v("left_axis_rad", left_axis_rad);
     v("right_axis_rad", right_axis_rad);
     v("both_tolerance_m", both_tolerance_m);
+    v("blind_edge_tolerance_m", blind_edge_tolerance_m);
   }
 };
 
