@@ -45,15 +45,22 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       .option("obstacle-speed", "MPS",
               "the obstacle's top speed (a new heading and speed up to this every second; 0: "
               "it stands still, which isolates Eq. 4 from the obstacle's unobserved motion)",
-              "0.15");
+              "0.15")
+      .option("duration-s", "S",
+              "length of a trial; frames are scored from 1.5 s on (a longer walk gives Eq. 4 "
+              "more parallax)",
+              "4");
   if (!args.parse(argv)) return 0;
   const std::filesystem::path root = args.get("config");
   const int seed = args.getInt("seed");
   const int trials = args.getInt("trials");
   const double obstacle_speed_mps = args.getDouble("obstacle-speed");
+  const double duration_s = args.getDouble("duration-s");
   if (seed < 0 || trials < 1) throw UsageError("experiment h2: --seed >= 0 and --trials >= 1");
   if (!(obstacle_speed_mps >= 0.0 && obstacle_speed_mps <= 1.0))
     throw UsageError("experiment h2: --obstacle-speed must be in [0, 1] m/s");
+  if (!(duration_s >= 2.0 && duration_s <= 20.0))
+    throw UsageError("experiment h2: --duration-s must be in [2, 20] s");
   const fusion::PerceptChoice choice =
       fusion::choosePercepts(root, args.has("scenario") ? args.get("scenario") : "");
   if (!choice.fallback_reason.empty())
@@ -63,7 +70,7 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       loadErrorModels((root / "Learned" / "error_models.yaml").string());
 
   constexpr double walk_mps = 0.2;
-  constexpr int cycles = 120;       // 4 s per trial
+  const int cycles = static_cast<int>(std::lround(duration_s / sim2d::Simulator::kCycle_s));
   constexpr int first_scored = 45;  // after 1.5 s: the tracker has seen a baseline
   // The head looks to the side of the walking direction, so the robot's own motion gives the
   // bearings parallax (walking straight at an obstacle gives none: Eq. 4 degenerates).
@@ -151,13 +158,16 @@ int runExperimentH2(const std::vector<std::string>& argv) {
         {"trials", trials},
         {"seed", seed},
         {"obstacle_speed_mps", obstacle_speed_mps},
+        {"duration_s", duration_s},
         {"config_scenario", choice.config_scenario},
         {"oracle_fallback", choice.fallback_reason}};
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::printf("experiment h2 (seed %d, %d trials, %zu scored frames, %s, obstacle <= %.2f m/s)\n",
-              seed, trials, with.size(), choice.config_scenario.c_str(), obstacle_speed_mps);
+  std::printf(
+      "experiment h2 (seed %d, %d trials of %.1f s, %zu scored frames, %s, obstacle <= %.2f "
+      "m/s)\n",
+      seed, trials, duration_s, with.size(), choice.config_scenario.c_str(), obstacle_speed_mps);
   if (!choice.fallback_reason.empty())
     std::printf("  WARNING: VM is PerceptOracle noise, not MSERSIFTDetector: %s\n",
                 choice.fallback_reason.c_str());
