@@ -11,6 +11,7 @@
 #include "Framework/Parameters.h"
 #include "Framework/ProviderSelection.h"
 #include "Modules/Motion/PotentialField/PotentialFieldParameters.h"
+#include "Sim2D/Camera/FieldGeometry.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
 
 namespace cuefusion::app {
@@ -48,9 +49,10 @@ void validateWalkerField(const ConfigPaths& paths) {
   const std::filesystem::path where =
       file ? *file : paths.root / "Default" / "PotentialFieldWalker.yaml";
   const sim2d::FieldDimensions& f = scenario.location.field;
-  expectField(where, yaml, "boundary_half_x_m", p.boundary_half_x_m, 0.5 * f.length_m + f.border_m,
+  const Eigen::Vector2d carpet = sim2d::carpetHalfExtents(f);  // where Sim2D puts the barrier
+  expectField(where, yaml, "boundary_half_x_m", p.boundary_half_x_m, carpet.x(),
               "the carpet's half length", true);
-  expectField(where, yaml, "boundary_half_y_m", p.boundary_half_y_m, 0.5 * f.width_m + f.border_m,
+  expectField(where, yaml, "boundary_half_y_m", p.boundary_half_y_m, carpet.y(),
               "the carpet's half width", true);
   if (!scenario.location.goals) {
     expectField(where, yaml, "goal_line_half_x_m", p.goal_line_half_x_m, 0.0,
