@@ -63,6 +63,30 @@ std::optional<Eigen::Vector3d> imageToPlane(const Eigen::Isometry3d& camera_to_r
   return origin + s * ray;
 }
 
+std::optional<Eigen::Vector2d> groundPointAtDistance(const Eigen::Isometry3d& camera_to_robot,
+                                                     const CameraInfo& info,
+                                                     const Eigen::Vector2d& pixel,
+                                                     double distance_m) {
+  const Eigen::Vector2d camera = camera_to_robot.translation().head<2>();
+  const Eigen::Vector2d ray = pixelRay(camera_to_robot, info, pixel).head<2>();
+  if (!(ray.norm() > 1e-9) || !(distance_m > 0.0)) return std::nullopt;
+  const Eigen::Vector2d direction = ray.normalized();
+  // |camera + s direction| = distance: the far root (in front of the camera).
+  const double along = camera.dot(direction);
+  const double discriminant = along * along - camera.squaredNorm() + distance_m * distance_m;
+  if (discriminant < 0.0) return std::nullopt;
+  const double s = -along + std::sqrt(discriminant);
+  if (!(s > 0.0)) return std::nullopt;
+  return Eigen::Vector2d(camera + s * direction);
+}
+
+double bearingAtDistance(const Eigen::Isometry3d& camera_to_robot, const CameraInfo& info,
+                         const Eigen::Vector2d& pixel, double distance_m) {
+  const auto point = groundPointAtDistance(camera_to_robot, info, pixel, distance_m);
+  if (!point) return bearingOfPixel(camera_to_robot, info, pixel);
+  return std::atan2(point->y(), point->x());
+}
+
 double bearingOfPixel(const Eigen::Isometry3d& camera_to_robot, const CameraInfo& info,
                       const Eigen::Vector2d& pixel) {
   const Eigen::Vector3d ray = pixelRay(camera_to_robot, info, pixel);
@@ -82,7 +106,10 @@ std::optional<double> distanceFromHeight(const Eigen::Isometry3d& camera_to_robo
       bearingOfPixel(camera_to_robot, info, {u_px, 0.5 * (v_top_px + v_bottom_px)});
   const Eigen::Vector2d direction(std::cos(bearing), std::sin(bearing));
   auto spanAt = [&](double d) -> std::optional<double> {
-    const Eigen::Vector2d g = d * direction;
+    // On the column's ray, d from the robot origin (the camera sits ahead of the origin).
+    const Eigen::Vector2d g =
+        groundPointAtDistance(camera_to_robot, info, {u_px, 0.5 * (v_top_px + v_bottom_px)}, d)
+            .value_or(Eigen::Vector2d(d * direction));
     auto top = projectToImage(camera_to_robot, info, {g.x(), g.y(), object_height_m});
     auto bottom = projectToImage(camera_to_robot, info, {g.x(), g.y(), 0.0});
     if (!top || !bottom) return std::nullopt;

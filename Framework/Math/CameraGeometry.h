@@ -15,10 +15,10 @@ namespace cuefusion {
 
 /// The NAO head kinematics that place the camera on the robot.
 struct HeadKinematics {
-  double neck_height_m = 0.4265;         ///< head yaw/pitch joint above the ground
-  double camera_forward_m = 0.0539;      ///< top camera in front of the pitch joint
-  double camera_up_m = 0.0679;           ///< top camera above the pitch joint
-  double camera_tilt_rad = 0.0209;       ///< camera looks this much further down (1.2 deg)
+  double neck_height_m = 0.4265;     ///< head yaw/pitch joint above the ground
+  double camera_forward_m = 0.0539;  ///< top camera in front of the pitch joint
+  double camera_up_m = 0.0679;       ///< top camera above the pitch joint
+  double camera_tilt_rad = 0.0209;   ///< camera looks this much further down (1.2 deg)
 };
 
 /// CameraInfo for a width x height image with the given diagonal field of view.
@@ -43,7 +43,24 @@ std::optional<Eigen::Vector3d> imageToPlane(const Eigen::Isometry3d& camera_to_r
                                             const CameraInfo& info, const Eigen::Vector2d& pixel,
                                             double height_m = 0.0);
 
-/// Bearing (robot frame, left-positive) of the vertical plane through a pixel's ray.
+/// The point on a pixel's ray, projected on the ground, that is distance_m from the robot
+/// origin (robot frame); nothing if the ray never gets that far from the origin in front of
+/// the camera.
+std::optional<Eigen::Vector2d> groundPointAtDistance(const Eigen::Isometry3d& camera_to_robot,
+                                                     const CameraInfo& info,
+                                                     const Eigen::Vector2d& pixel,
+                                                     double distance_m);
+
+/// Bearing from the robot origin (left-positive) of an object seen at a pixel and known to be
+/// distance_m away: exact despite the camera's offset from the origin (bearingOfPixel, the ray's
+/// far point, is off by offset x sin(angle off the head's axis) / distance: 1.2 degrees for an
+/// object 2 m away at the image's edge). bearingOfPixel where there is no such point.
+double bearingAtDistance(const Eigen::Isometry3d& camera_to_robot, const CameraInfo& info,
+                         const Eigen::Vector2d& pixel, double distance_m);
+
+/// Bearing (robot frame, left-positive) of the vertical plane through a pixel's ray, seen from
+/// the robot origin at the ray's point 20 m out (use bearingAtDistance when the distance is
+/// known).
 double bearingOfPixel(const Eigen::Isometry3d& camera_to_robot, const CameraInfo& info,
                       const Eigen::Vector2d& pixel);
 

@@ -113,6 +113,37 @@ TEST(CameraGeometry, BearingOfAColumnIsItsAngleFromTheOpticalAxis) {
   EXPECT_NEAR(bearingOfPixel(turned, info, {319.5, 239.5}), 0.5, 1e-12);
 }
 
+TEST(CameraGeometry, BearingAtDistanceIsSeenFromTheRobotOriginNotFromTheCamera) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const Eigen::Isometry3d t = provide(CameraMatrixProviderParameters{}, 0.9, 0.3).camera_to_robot;
+  for (const double d : {0.8, 2.0, 3.5}) {
+    for (const double off_axis : {-0.4, -0.15, 0.0, 0.2, 0.4}) {
+      const double bearing = 0.9 + off_axis;
+      const Eigen::Vector2d ground = d * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+      const auto pixel = projectToImage(t, info, {ground.x(), ground.y(), 0.29});
+      ASSERT_TRUE(pixel.has_value());
+      EXPECT_NEAR(bearingAtDistance(t, info, *pixel, d), bearing, 1e-9) << d << " " << off_axis;
+      const auto point = groundPointAtDistance(t, info, *pixel, d);
+      ASSERT_TRUE(point.has_value());
+      EXPECT_NEAR((*point - ground).norm(), 0.0, 1e-9);
+      // The ray's far point is seen from the camera, 5.4 cm ahead of the origin along the
+      // head's axis: off the axis, its bearing exaggerates the angle by about
+      // offset x sin(angle) / distance.
+      const double far_error = bearingOfPixel(t, info, *pixel) - bearing;
+      if (std::abs(off_axis) >= 0.15) {
+        EXPECT_GT(off_axis > 0.0 ? far_error : -far_error,
+                  0.5 * 0.054 * std::abs(std::sin(off_axis)) / d)
+            << d << " " << off_axis;
+      }
+    }
+  }
+  // Nearer than the ray ever gets in front of the camera: no point, the far-point bearing.
+  const Eigen::Vector2d centre(319.5, 239.5);
+  EXPECT_FALSE(groundPointAtDistance(t, info, centre, 0.01).has_value());
+  EXPECT_FALSE(groundPointAtDistance(t, info, centre, -1.0).has_value());
+  EXPECT_DOUBLE_EQ(bearingAtDistance(t, info, centre, 0.01), bearingOfPixel(t, info, centre));
+}
+
 TEST(CameraGeometry, DistanceFromKnownHeightInvertsTheProjection) {
   const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
   const Eigen::Isometry3d t = provide(CameraMatrixProviderParameters{}, 0.3, 0.25).camera_to_robot;
@@ -180,8 +211,8 @@ TEST(CameraMatrixProvider, RecoversDistanceAndBearingOfARobotRenderedBySim2D) {
     // The box's bottom edge is the front of the feet, up to the footprint radius (~0.15 m)
     // nearer than the robot's centre that the ground truth measures to.
     EXPECT_NEAR(*distance, std::hypot(x, y) - 0.05, 0.12) << x << "," << y;
-    const double bearing = bearingOfPixel(m.camera_to_robot, view.info,
-                                          {u, truth->box_y_px + 0.5 * truth->box_height_px});
+    const double bearing = bearingAtDistance(
+        m.camera_to_robot, view.info, {u, truth->box_y_px + 0.5 * truth->box_height_px}, *distance);
     EXPECT_NEAR(bearing, std::atan2(y, x), 0.03) << x << "," << y;
   }
 }

@@ -125,7 +125,6 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
     obstacle.height_px = robot.height();
     obstacle.score = colored;
     const double u = 0.5 * (robot.x0 + robot.x1);
-    obstacle.bearing_rad = bearingOfPixel(camera_to_robot, info, {u, 0.5 * (robot.y0 + robot.y1)});
     const bool top_clipped = robot.y0 <= parameters.border_margin_px;
     const bool bottom_clipped =
         robot.y1 >= segmentation.height_px - 1 - parameters.border_margin_px;
@@ -168,6 +167,8 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
       continue;
     }
     obstacle.distance_m = *distance;
+    obstacle.bearing_rad =
+        bearingAtDistance(camera_to_robot, info, {u, 0.5 * (robot.y0 + robot.y1)}, *distance);
     robots.push_back(obstacle);
   }
   std::sort(robots.begin(), robots.end(), [](const ImageObstacle& a, const ImageObstacle& b) {

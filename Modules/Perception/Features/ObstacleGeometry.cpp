@@ -52,7 +52,7 @@ std::optional<ImageObstacle> locateObstacle(const FeatureGroup& group,
   obstacle.height_px = static_cast<int>(std::lround(y1 - y0));
   obstacle.distance_m = distance;
   obstacle.bearing_rad =
-      bearingOfPixel(camera.camera_to_robot, info, {u, full.y + 0.5 * full.height});
+      bearingAtDistance(camera.camera_to_robot, info, {u, full.y + 0.5 * full.height}, distance);
   obstacle.score = group.matches();
   return obstacle;
 }
