@@ -219,6 +219,34 @@ TEST(ObstacleModel, CameraOnlyTrackHiddenBehindANearerOneIsMergedIntoIt) {
   EXPECT_NEAR(h.out.obstacles[0].distance_m, 1.0, 0.1);
 }
 
+TEST(ObstacleModel, FalseDetectionsInFrontDoNotSwallowARobotTheCameraStillSees) {
+  // VC has tracked a robot at 2.5 m for 2 s; then it also reports a false detection at 0.6 m at
+  // the same bearing. The robot is still measured every frame: it is not hidden.
+  Harness h;
+  for (int i = 0; i < 60; ++i) {
+    h.color.obstacles.push_back(Harness::seen(2.5, 0.30));
+    h.cycle();
+  }
+  for (int i = 0; i < 15; ++i) {
+    h.color.obstacles.push_back(Harness::seen(2.5, 0.30));
+    h.color.obstacles.push_back(Harness::seen(0.6, 0.31));
+    h.cycle();
+  }
+  ASSERT_EQ(h.out.obstacles.size(), 2U);
+  const auto far = std::max_element(h.out.obstacles.begin(), h.out.obstacles.end(),
+                                    [](const TrackedObstacle& a, const TrackedObstacle& b) {
+                                      return a.distance_m < b.distance_m;
+                                    });
+  EXPECT_NEAR(far->distance_m, 2.5, 0.1);
+  EXPECT_GE(far->updates, 75);
+  // Once the camera stops measuring the robot behind the nearer track, it is taken as hidden
+  // and merged, as before.
+  h.color.obstacles.push_back(Harness::seen(0.6, 0.31));
+  h.cycle();
+  EXPECT_EQ(h.out.obstacles.size(), 1U);
+  EXPECT_NEAR(h.out.obstacles.front().distance_m, 0.6, 0.1);
+}
+
 TEST(ObstacleModel, RobotsSideBySideStayTwoTracks) {
   Harness h;
   for (int i = 0; i < 8; ++i) {

@@ -346,10 +346,15 @@ int ObstacleModel::mergeTracks() {
           polarStd(near_position, near.filter.positionCovariance()).bearing_std_rad;
       const double bearing_difference =
           std::abs(normalizeAngle(std::atan2(a.y(), a.x()) - std::atan2(b.y(), b.x())));
-      const bool occluded = (far.schemes & scheme_us) == 0U &&
-                            near.updates >= params.confirmed_updates &&
-                            near_bearing_std <= half_width &&
-                            bearing_difference <= half_width + params.occlusion_bearing_margin_rad;
+      // A farther track that a camera measured in this very frame, and that has more history
+      // than the nearer one, is in view, not hidden: a few false detections in front of a
+      // robot must not swallow the robot's track.
+      const bool far_seen_now =
+          far.last_seen_s == frame->time_s && (far.schemes & (scheme_vc | scheme_vm)) != 0U;
+      const bool occluded =
+          (far.schemes & scheme_us) == 0U && (!far_seen_now || near.updates >= far.updates) &&
+          near.updates >= params.confirmed_updates && near_bearing_std <= half_width &&
+          bearing_difference <= half_width + params.occlusion_bearing_margin_rad;
       if (!duplicate && !occluded) continue;
       // A duplicate joins the established track; a hidden track joins the one hiding it.
       const std::size_t winner = duplicate || other_farther ? keep : other;
