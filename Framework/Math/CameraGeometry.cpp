@@ -3,6 +3,35 @@
 #include <cmath>
 
 namespace cuefusion {
+namespace {
+
+/// A pixel's ray projected on the ground: the camera's ground position and the unit direction.
+class GroundRay {
+ public:
+  GroundRay(const Eigen::Isometry3d& camera_to_robot, const CameraInfo& info,
+            const Eigen::Vector2d& pixel)
+      : camera_(camera_to_robot.translation().head<2>()),
+        ray_(pixelRay(camera_to_robot, info, pixel).head<2>()) {}
+
+  /// The point on the ray distance_m from the robot origin, in front of the camera.
+  [[nodiscard]] std::optional<Eigen::Vector2d> pointAtDistance(double distance_m) const {
+    if (!(ray_.norm() > 1e-9) || !(distance_m > 0.0)) return std::nullopt;
+    const Eigen::Vector2d direction = ray_.normalized();
+    // |camera + s direction| = distance: the far root (in front of the camera).
+    const double along = camera_.dot(direction);
+    const double discriminant = along * along - camera_.squaredNorm() + distance_m * distance_m;
+    if (discriminant < 0.0) return std::nullopt;
+    const double s = -along + std::sqrt(discriminant);
+    if (!(s > 0.0)) return std::nullopt;
+    return Eigen::Vector2d(camera_ + s * direction);
+  }
+
+ private:
+  Eigen::Vector2d camera_;
+  Eigen::Vector2d ray_;
+};
+
+}  // namespace
 
 CameraInfo makeCameraInfo(int width_px, int height_px, double diagonal_fov_rad) {
   CameraInfo info;
@@ -67,17 +96,7 @@ std::optional<Eigen::Vector2d> groundPointAtDistance(const Eigen::Isometry3d& ca
                                                      const CameraInfo& info,
                                                      const Eigen::Vector2d& pixel,
                                                      double distance_m) {
-  const Eigen::Vector2d camera = camera_to_robot.translation().head<2>();
-  const Eigen::Vector2d ray = pixelRay(camera_to_robot, info, pixel).head<2>();
-  if (!(ray.norm() > 1e-9) || !(distance_m > 0.0)) return std::nullopt;
-  const Eigen::Vector2d direction = ray.normalized();
-  // |camera + s direction| = distance: the far root (in front of the camera).
-  const double along = camera.dot(direction);
-  const double discriminant = along * along - camera.squaredNorm() + distance_m * distance_m;
-  if (discriminant < 0.0) return std::nullopt;
-  const double s = -along + std::sqrt(discriminant);
-  if (!(s > 0.0)) return std::nullopt;
-  return Eigen::Vector2d(camera + s * direction);
+  return GroundRay(camera_to_robot, info, pixel).pointAtDistance(distance_m);
 }
 
 double bearingAtDistance(const Eigen::Isometry3d& camera_to_robot, const CameraInfo& info,
@@ -102,14 +121,13 @@ std::optional<double> distanceFromHeight(const Eigen::Isometry3d& camera_to_robo
                                          double v_bottom_px, double object_height_m) {
   const double measured = v_bottom_px - v_top_px;
   if (!(measured > 0.5) || !(object_height_m > 0)) return std::nullopt;
-  const double bearing =
-      bearingOfPixel(camera_to_robot, info, {u_px, 0.5 * (v_top_px + v_bottom_px)});
+  const Eigen::Vector2d centre(u_px, 0.5 * (v_top_px + v_bottom_px));
+  const double bearing = bearingOfPixel(camera_to_robot, info, centre);
   const Eigen::Vector2d direction(std::cos(bearing), std::sin(bearing));
+  const GroundRay column(camera_to_robot, info, centre);
   auto spanAt = [&](double d) -> std::optional<double> {
     // On the column's ray, d from the robot origin (the camera sits ahead of the origin).
-    const Eigen::Vector2d g =
-        groundPointAtDistance(camera_to_robot, info, {u_px, 0.5 * (v_top_px + v_bottom_px)}, d)
-            .value_or(Eigen::Vector2d(d * direction));
+    const Eigen::Vector2d g = column.pointAtDistance(d).value_or(Eigen::Vector2d(d * direction));
     auto top = projectToImage(camera_to_robot, info, {g.x(), g.y(), object_height_m});
     auto bottom = projectToImage(camera_to_robot, info, {g.x(), g.y(), 0.0});
     if (!top || !bottom) return std::nullopt;

@@ -53,8 +53,8 @@ std::optional<Eigen::Vector2d> groundPointAtDistance(const Eigen::Isometry3d& ca
 
 /// Bearing from the robot origin (left-positive) of an object seen at a pixel and known to be
 /// distance_m away: exact despite the camera's offset from the origin (bearingOfPixel, the ray's
-/// far point, is off by offset x sin(angle off the head's axis) / distance: 1.2 degrees for an
-/// object 2 m away at the image's edge). bearingOfPixel where there is no such point.
+/// far point, is off by offset x sin(angle off the head's axis) / distance: about 0.7 degrees for
+/// an object 2 m away at the image's edge). bearingOfPixel where there is no such point.
 double bearingAtDistance(const Eigen::Isometry3d& camera_to_robot, const CameraInfo& info,
                          const Eigen::Vector2d& pixel, double distance_m);
 
