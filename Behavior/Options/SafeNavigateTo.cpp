@@ -1,5 +1,6 @@
 #include "Behavior/Options/SafeNavigateTo.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cuefusion {
@@ -31,6 +32,10 @@ std::optional<SafeNavigateToState> SafeNavigateTo::next() {
       ++index_;
       return S::walk;  // re-entered: the state time restarts for the next waypoint
     case S::finished:
+      // index_ still names the last waypoint: walk back to it when moved too far away.
+      if (params_.return_distance_m > 0.0 && pose_ok && !params_.waypoints.empty() &&
+          distanceToWaypoint() > std::max(params_.return_distance_m, params_.arrival_tolerance_m))
+        return S::walk;
       return std::nullopt;
   }
   return std::nullopt;

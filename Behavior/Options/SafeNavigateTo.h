@@ -22,11 +22,16 @@ struct SafeNavigateToParameters {
   std::vector<Waypoint> waypoints;    ///< field coordinates, walked in order
   double arrival_tolerance_m = 0.15;  ///< a waypoint is reached this close
   double speed_fraction = 1.0;        ///< of the walk limits
+  /// Finished, but pushed (or backed off) farther than this from the last waypoint: walk back
+  /// to it (0: stand wherever it ends up). Beyond arrival_tolerance_m, so that a robot
+  /// standing at the edge of its tolerance does not flicker between standing and walking.
+  double return_distance_m = 0.3;
   template <class V>
   void visit(V& v) {
     v("waypoints", waypoints);
     v("arrival_tolerance_m", arrival_tolerance_m);
     v("speed_fraction", speed_fraction);
+    v("return_distance_m", return_distance_m);
   }
 };
 
@@ -34,7 +39,8 @@ struct SafeNavigateToParameters {
 enum class SafeNavigateToState { wait_for_pose, walk, finished };
 
 /// Walks to each waypoint in turn (the PotentialFieldWalker keeps it safe), declares arrival
-/// within a tolerance and stands at the end; stands while the pose is unknown.
+/// within a tolerance and stands at the end, walking back to the last waypoint when moved
+/// farther than return_distance_m from it; stands while the pose is unknown.
 class SafeNavigateTo : public StateOption<SafeNavigateToState> {
  public:
   SafeNavigateTo(const BehaviorWorld& world, const SafeNavigateToParameters& parameters);

@@ -3,6 +3,7 @@ navigate:
   waypoints: []          # field coordinates; scenarios set their own
   arrival_tolerance_m: 0.15
   speed_fraction: 1.0
+  return_distance_m: 0.3  # finished but moved farther than this from the last waypoint: walk back (0: stay)
 head_scan:
   sweep_amplitude_rad: 0.5
   sweep_period_s: 3.0

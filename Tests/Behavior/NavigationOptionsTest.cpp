@@ -19,12 +19,14 @@ struct Harness {
   ActivationGraph graph;
   BehaviorStatus status;
 
-  explicit Harness(std::vector<Waypoint> waypoints, double glance_interval_s = 0.0) {
+  explicit Harness(std::vector<Waypoint> waypoints, double glance_interval_s = 0.0,
+                   double return_distance_m = SafeNavigateToParameters{}.return_distance_m) {
     behavior.frame.bind(frame);
     behavior.pose.bind(pose);
     behavior.obstacles.bind(tracked);
     BehaviorControlParameters p;
     p.navigate.waypoints = std::move(waypoints);
+    p.navigate.return_distance_m = return_distance_m;
     p.head_scan.glance_interval_s = glance_interval_s;
     behavior.setParameters(p);
     pose.valid = true;
@@ -67,8 +69,48 @@ TEST(SafeNavigateTo, WalksToEachWaypointInTurnAndStandsAtTheEnd) {
   EXPECT_EQ(h.stateOf("SafeNavigateTo"), "finished");
   EXPECT_TRUE(h.status.finished);
   EXPECT_EQ(h.motion.mode, MotionRequest::Mode::stand);
-  h.pose.pose.translation_m = {0.0, 0.0};  // pushed away: stays finished
+  h.pose.pose.translation_m = {1.2, 1.9};  // nudged, but within the return distance
   h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "finished");
+  EXPECT_EQ(h.motion.mode, MotionRequest::Mode::stand);
+}
+
+TEST(SafeNavigateTo, WalksBackToTheLastWaypointWhenPushedAwayFromIt) {
+  Harness h({{1.0, 0.0}, {1.0, 2.0}});
+  h.pose.pose.translation_m = {1.0, 0.0};
+  h.run();
+  h.pose.pose.translation_m = {1.0, 2.0};
+  h.run();
+  ASSERT_EQ(h.stateOf("SafeNavigateTo"), "finished");
+  ASSERT_GT(SafeNavigateToParameters{}.return_distance_m,
+            SafeNavigateToParameters{}.arrival_tolerance_m);
+
+  h.pose.pose.translation_m = {1.0, 2.0 - 0.4};  // backed off 0.4 m from a walker
+  h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "walk");
+  EXPECT_FALSE(h.status.finished);
+  EXPECT_EQ(h.status.waypoint_index, 1);  // the last waypoint, not the first again
+  EXPECT_EQ(h.motion.mode, MotionRequest::Mode::walk_to_target);
+  EXPECT_EQ(h.motion.target_field.translation_m, Eigen::Vector2d(1.0, 2.0));
+  EXPECT_NEAR(h.status.distance_to_waypoint_m, 0.4, 1e-12);
+
+  // Walking back: within the return distance but not yet arrived.
+  h.pose.pose.translation_m = {1.0, 2.0 - 0.25};
+  h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "walk");
+  h.pose.pose.translation_m = {1.0, 2.0 - 0.1};
+  h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "finished");
+  EXPECT_EQ(h.motion.mode, MotionRequest::Mode::stand);
+}
+
+TEST(SafeNavigateTo, StandsWhereItIsPushedWhenReturningIsOff) {
+  Harness h({{1.0, 0.0}}, 0.0, 0.0);
+  h.pose.pose.translation_m = {1.0, 0.0};
+  h.run();
+  h.pose.pose.translation_m = {0.0, 0.0};  // pushed 1 m away
+  h.run();
+  EXPECT_EQ(h.stateOf("SafeNavigateTo"), "finished");
   EXPECT_EQ(h.motion.mode, MotionRequest::Mode::stand);
 }
 
