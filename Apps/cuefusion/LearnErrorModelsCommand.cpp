@@ -52,13 +52,10 @@ void placeScene(FusionRig& rig, std::mt19937_64& rng, int obstacles) {
 }
 
 nlohmann::json fitJson(const PolynomialErrorModel& m) {
-  return {{"degree", m.degree},
-          {"samples", m.samples},
-          {"outliers", m.outliers},
-          {"offset", m.offset},
-          {"mean_abs_error", m.mean_abs_error},
-          {"train_rmse", m.train_rmse},
-          {"validation_rmse", m.validation_rmse}};
+  return {{"degree", m.degree},         {"samples", m.samples},
+          {"outliers", m.outliers},     {"converged", m.converged},
+          {"offset", m.offset},         {"mean_abs_error", m.mean_abs_error},
+          {"train_rmse", m.train_rmse}, {"validation_rmse", m.validation_rmse}};
 }
 
 int runLearnErrorModels(const std::vector<std::string>& argv) {
@@ -186,6 +183,13 @@ int runLearnErrorModels(const std::vector<std::string>& argv) {
     row(schemeName(s), "distance", models[s].distance, 100.0, "cm");
     if (models[s].bearing) row(schemeName(s), "bearing", *models[s].bearing, 57.29578, "°");
   }
+  for (Scheme s : all_schemes)
+    for (const PolynomialErrorModel* m :
+         {&models[s].distance, models[s].bearing ? &*models[s].bearing : nullptr})
+      if (m != nullptr && !m->converged)
+        std::cout << "  WARNING: " << schemeName(s)
+                  << (m == &models[s].distance ? " distance" : " bearing")
+                  << ": the gross-error rejection did not settle; the last fit is kept\n";
   std::cout << std::flush;
   return 0;
 }

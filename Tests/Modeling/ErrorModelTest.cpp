@@ -79,6 +79,20 @@ TEST(ErrorModelFit, RobustFitIgnoresGrossErrorsAndCountsThem) {
   EXPECT_EQ(clean.degree, 2);
 }
 
+TEST(ErrorModelFit, RobustFitSaysWhetherItsInlierSetSettled) {
+  // The gross errors of RobustFitIgnoresGrossErrorsAndCountsThem take one refit to reject and
+  // one more to see that nothing changes: two fits are not enough to know it settled.
+  const auto clean = gridSamples(0.005, 7);
+  auto samples = clean;
+  for (std::size_t i = 0; i < clean.size(); i += 10)
+    samples.push_back(
+        {clean[i].distance_m, clean[i].bearing_rad, -2.0 - 0.1 * static_cast<double>(i % 11)});
+  EXPECT_FALSE(fitErrorModelRobust(samples, 4.0, 2).converged);
+  const auto settled = fitErrorModelRobust(samples, 4.0);
+  EXPECT_TRUE(settled.converged);
+  EXPECT_EQ(settled.outliers, 27);
+}
+
 TEST(ErrorModelFit, ConstantErrorGivesDegreeZero) {
   std::vector<ErrorSample> samples;
   samples.reserve(40);

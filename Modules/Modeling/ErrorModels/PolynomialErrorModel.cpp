@@ -148,6 +148,7 @@ PolynomialErrorModel fitErrorModelRobust(const std::vector<ErrorSample>& samples
   if (!(outlier_ratio > 0.0)) return model;
   const int folds = std::max(2, options.folds);
   std::vector<bool> inlier(samples.size(), true);
+  bool converged = false;
   for (int round = 1; round < max_rounds; ++round) {
     std::vector<ErrorSample> kept;
     std::vector<bool> next(samples.size());
@@ -159,12 +160,17 @@ PolynomialErrorModel fitErrorModelRobust(const std::vector<ErrorSample>& samples
       changed = changed || next[i] != inlier[i];
       if (next[i]) kept.push_back(s);
     }
+    if (!changed) {
+      converged = true;
+      break;
+    }
     // Too few inliers to choose a degree: the samples are not one noise process; keep the fit.
-    if (!changed || static_cast<int>(kept.size()) < folds) break;
+    if (static_cast<int>(kept.size()) < folds) break;
     inlier = next;
     model = fitErrorModelSelectDegree(kept, options);
     model.outliers = static_cast<int>(samples.size() - kept.size());
   }
+  model.converged = converged;
   return model;
 }
 

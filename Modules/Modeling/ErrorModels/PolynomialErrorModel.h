@@ -31,6 +31,8 @@ struct PolynomialErrorModel {
   double mean_abs_error = 0.0;   ///< mean |error - offset| of the training data
   int samples = 0;               ///< fitted on (inliers)
   int outliers = 0;              ///< samples rejected as gross errors (fitErrorModelRobust)
+  /// fitErrorModelRobust's inlier set stopped changing within its rounds (not saved).
+  bool converged = true;
 
   /// Expected absolute error at a measured (d, θ); always >= min_error and finite.
   [[nodiscard]] double predict(double distance_m, double bearing_rad) const;
@@ -65,10 +67,12 @@ PolynomialErrorModel fitErrorModelSelectDegree(const std::vector<ErrorSample>& s
 /// fitErrorModelSelectDegree on the inliers: a sample whose |error - offset| exceeds
 /// outlier_ratio times the model's prediction is a gross error (a false detection, a
 /// detection of another obstacle), not the scheme's measurement noise; the fit is repeated
-/// without such samples until the set stops changing (at most max_rounds fits). The model
-/// records how many it rejected. outlier_ratio <= 0: no rejection.
+/// without such samples until the set stops changing (at most max_rounds fits; a set still
+/// changing then leaves `converged` false). The model records how many it rejected.
+/// outlier_ratio <= 0: no rejection. The set can take dozens of rounds to settle: rendered VC
+/// distances swung between 66 and 216 rejected samples for 20 rounds.
 PolynomialErrorModel fitErrorModelRobust(const std::vector<ErrorSample>& samples,
-                                         double outlier_ratio, int max_rounds = 10,
+                                         double outlier_ratio, int max_rounds = 100,
                                          const ErrorFitOptions& options = {});
 
 }  // namespace cuefusion
