@@ -10,6 +10,7 @@ detector:
   min_white_ratio: 0.5
   robot_height_m: 0.58
   robot_width_m: 0.3
+  robot_mean_width_m: 0.24  # centre of a robot cut off by the image's side: half this in from its visible edge (rendered truth boxes: 0.24 m, 10-90 % 0.20-0.27 m)
   border_margin_px: 1
   max_distance_disagreement: 2.0  # height vs feet distance, or visible part vs whole robot
   max_width_m: 1.0                # wider at its distance: not one robot

@@ -246,15 +246,37 @@ TEST(RobotColorDetector, ARobotCutOffAtTopBottomAndASideHasOnlyAnUpperBoundDista
   }
 }
 
+TEST(RobotColorDetector, WhiteClutterJoinedToTheBodyDoesNotWidenTheBox) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.1);
+  // White clutter (a wall, a line) joined to the robot's body, reaching four body widths to
+  // its right: the region's centre is still within the body's search window.
+  ColorSegmentation seg = syntheticRobot(t, info, 2.0, 0.0);
+  const cv::Rect body = cv::boundingRect(seg.labels == int(ColorClass::robot_white));
+  cv::rectangle(seg.labels, cv::Rect(body.x, body.y + body.height / 2, 5 * body.width, 8),
+                cv::Scalar(int(ColorClass::robot_white)), cv::FILLED);
+  seg.regions.clear();
+  segmentLabels({}, seg);
+  const auto robots = detectColorRobots({}, seg, t, info);
+  ASSERT_EQ(robots.size(), 1u);
+  // The box reaches at most the search window (the coloured parts' half width + 4 px beyond
+  // the body here), not the clutter's end 4 body widths away.
+  EXPECT_LE(robots[0].width_px, body.width + 8);
+  EXPECT_NEAR(robots[0].bearing_rad, 0.0, 0.01);
+  EXPECT_NEAR(robots[0].distance_m, 2.0, 0.08);
+}
+
 TEST(RobotColorDetector, BoxesThatDoNotFitOneRobotAreDroppedAndCounted) {
   const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
   const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.1);
-  // White clutter (a wall, a line) joined to the robot's body makes its box 1.6 m wide at 2 m.
+  // Team-coloured clutter (a banner) joined to the chest makes the coloured group, and with
+  // it the robot's box, 1.6 m wide at 2 m.
   ColorSegmentation seg = syntheticRobot(t, info, 2.0, 0.0);
   const cv::Rect body = cv::boundingRect(seg.labels == int(ColorClass::robot_white));
+  const cv::Rect chest = cv::boundingRect(seg.labels == int(ColorClass::robot_red));
   cv::rectangle(seg.labels,
-                cv::Rect(body.x - 2 * body.width, body.y + body.height / 2, 5 * body.width, 8),
-                cv::Scalar(int(ColorClass::robot_white)), cv::FILLED);
+                cv::Rect(body.x - 2 * body.width, chest.y + chest.height - 8, 5 * body.width, 8),
+                cv::Scalar(int(ColorClass::robot_red)), cv::FILLED);
   seg.regions.clear();
   segmentLabels({}, seg);
   long implausible = 0;
@@ -262,7 +284,31 @@ TEST(RobotColorDetector, BoxesThatDoNotFitOneRobotAreDroppedAndCounted) {
   EXPECT_EQ(implausible, 1);
   RobotColorDetectorParameters off;
   off.max_width_m = 0.0;
-  EXPECT_EQ(detectColorRobots(off, seg, t, info).size(), 1u);  // the width check dropped it
+  const auto unchecked = detectColorRobots(off, seg, t, info);
+  ASSERT_EQ(unchecked.size(), 1u);  // the width check dropped it
+  EXPECT_GT(unchecked[0].width_px * unchecked[0].distance_m / info.fx_px, 1.0);
+}
+
+TEST(RobotColorDetector, ARobotCutOffByTheImageSideHasItsCentreHalfAWidthInFromItsVisibleEdge) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.1);
+  // The synthetic robot is 0.28 m wide; its centre lies on the image's left edge, so only its
+  // right half is in view and the visible box's centre is a quarter width inside it.
+  const double half_fov = std::atan(0.5 * info.width_px / info.fx_px);
+  for (const double d : {1.5, 2.5}) {
+    const double bearing = half_fov;
+    const ColorSegmentation seg = syntheticRobot(t, info, d, bearing);
+    RobotColorDetectorParameters p;
+    p.robot_mean_width_m = 0.28;
+    const auto robots = detectColorRobots(p, seg, t, info);
+    ASSERT_EQ(robots.size(), 1u) << "at " << d << " m";
+    EXPECT_EQ(robots[0].x_px, 0);
+    EXPECT_NEAR(robots[0].bearing_rad, bearing, 0.01) << "at " << d << " m";
+    p.robot_mean_width_m = 0.0;  // the visible box's centre, as before
+    const auto visible = detectColorRobots(p, seg, t, info);
+    ASSERT_EQ(visible.size(), 1u);
+    EXPECT_LT(visible[0].bearing_rad, bearing - 0.5 * 0.07 / d) << "at " << d << " m";
+  }
 }
 
 TEST(RobotColorDetector, AHeadCutOffRobotWithoutItsLegsIsNoRobotFarAway) {

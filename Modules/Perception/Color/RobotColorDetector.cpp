@@ -114,7 +114,9 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
       const int cy = static_cast<int>(r.centroid_y_px);
       if (cx < window.x0 || cx > window.x1 || cy < window.y0 || cy > window.y1) continue;
       white += r.pixel_count;
-      robot.add(boxOf(r));
+      // Clutter joined to the body (a line, a wall) widens the box only up to the window.
+      const Box b = boxOf(r);
+      robot.add({std::max(b.x0, window.x0), b.y0, std::min(b.x1, window.x1), b.y1});
     }
     if (static_cast<double>(white) < parameters.min_white_ratio * colored) continue;
 
@@ -128,8 +130,9 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
     const bool top_clipped = robot.y0 <= parameters.border_margin_px;
     const bool bottom_clipped =
         robot.y1 >= segmentation.height_px - 1 - parameters.border_margin_px;
-    const bool side_clipped = robot.x0 <= parameters.border_margin_px ||
-                              robot.x1 >= segmentation.width_px - 1 - parameters.border_margin_px;
+    const bool left_clipped = robot.x0 <= parameters.border_margin_px;
+    const bool right_clipped = robot.x1 >= segmentation.width_px - 1 - parameters.border_margin_px;
+    const bool side_clipped = left_clipped || right_clipped;
     // Every estimate the visible ends allow: from the box height (both ends visible), the
     // feet on the ground (bottom visible), the top of the head at the robot's height (top
     // visible), and from the visible part's height taken as a whole robot (an upper bound of
@@ -167,8 +170,16 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
       continue;
     }
     obstacle.distance_m = *distance;
-    obstacle.bearing_rad =
-        bearingAtDistance(camera_to_robot, info, {u, 0.5 * (robot.y0 + robot.y1)}, *distance);
+    // Cut off at one side, the box's centre lies inside the robot, towards the image: the
+    // robot's centre is half its width in from the edge still visible.
+    double centre_u = u;
+    if (left_clipped != right_clipped && parameters.robot_mean_width_m > 0.0 && info.fx_px > 0.0) {
+      const double width_px = info.fx_px * parameters.robot_mean_width_m / *distance;
+      if (robot.width() < width_px)
+        centre_u = left_clipped ? robot.x1 + 0.5 - 0.5 * width_px : robot.x0 - 0.5 + 0.5 * width_px;
+    }
+    obstacle.bearing_rad = bearingAtDistance(camera_to_robot, info,
+                                             {centre_u, 0.5 * (robot.y0 + robot.y1)}, *distance);
     robots.push_back(obstacle);
   }
   std::sort(robots.begin(), robots.end(), [](const ImageObstacle& a, const ImageObstacle& b) {

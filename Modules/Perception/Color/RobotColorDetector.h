@@ -22,7 +22,11 @@ struct RobotColorDetectorParameters {
   double min_white_ratio = 0.5;      ///< white body pixels per coloured pixel
   double robot_height_m = 0.58;
   double robot_width_m = 0.30;  ///< used when neither end gives a distance (both cut off)
-  int border_margin_px = 1;     ///< a box this close to the border counts as clipped
+  /// Width of a robot as the camera sees it, averaged over the directions it is seen from
+  /// (rendered NAOs: 0.24 m, 0.20-0.27 m); places the centre of a robot cut off by the
+  /// image's side (0: the visible box's centre).
+  double robot_mean_width_m = 0.24;
+  int border_margin_px = 1;  ///< a box this close to the border counts as clipped
   /// Geometric plausibility (as the known robot size allows): when the feet and the head are
   /// both in the image, the distance from the box's height and the feet's ground distance
   /// must agree within this factor; when one end is cut off, the visible part may not be
@@ -40,6 +44,7 @@ struct RobotColorDetectorParameters {
     v("min_white_ratio", min_white_ratio);
     v("robot_height_m", robot_height_m);
     v("robot_width_m", robot_width_m);
+    v("robot_mean_width_m", robot_mean_width_m);
     v("border_margin_px", border_margin_px);
     v("max_distance_disagreement", max_distance_disagreement);
     v("max_width_m", max_width_m);
