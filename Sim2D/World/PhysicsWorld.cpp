@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "Sim2D/Camera/FieldGeometry.h"
+
 namespace cuefusion::sim2d {
 
 const char* entityKindName(EntityKind kind) {
@@ -65,7 +67,7 @@ Entity PhysicsWorld::entityOf(const b2Fixture* fixture) const {
 }
 
 void PhysicsWorld::buildWalls(const FieldDimensions& field) {
-  carpet_half_m_ = {0.5 * field.length_m + field.border_m, 0.5 * field.width_m + field.border_m};
+  carpet_half_m_ = carpetHalfExtents(field);  // as the renderer and the walker's check see it
   b2BodyDef def;
   b2Body* body = world_->CreateBody(&def);
   const float hx = static_cast<float>(carpet_half_m_.x());
