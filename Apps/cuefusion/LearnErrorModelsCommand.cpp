@@ -178,18 +178,14 @@ int runLearnErrorModels(const std::vector<std::string>& argv) {
     std::printf("  %-6s %-9s %7d %8d %6d  %+7.2f%s  %6.2f%s  %7.2f%s  %7.2f%s\n", scheme, quantity,
                 m.samples, m.outliers, m.degree, m.offset * scale, unit, m.mean_abs_error * scale,
                 unit, m.train_rmse * scale, unit, m.validation_rmse * scale, unit);
+    if (!m.converged)
+      std::printf("  WARNING: %s %s: gross-error rejection did not settle; last fit kept\n", scheme,
+                  quantity);
   };
   for (Scheme s : all_schemes) {
     row(schemeName(s), "distance", models[s].distance, 100.0, "cm");
     if (models[s].bearing) row(schemeName(s), "bearing", *models[s].bearing, 57.29578, "°");
   }
-  for (Scheme s : all_schemes)
-    for (const PolynomialErrorModel* m :
-         {&models[s].distance, models[s].bearing ? &*models[s].bearing : nullptr})
-      if (m != nullptr && !m->converged)
-        std::cout << "  WARNING: " << schemeName(s)
-                  << (m == &models[s].distance ? " distance" : " bearing")
-                  << ": the gross-error rejection did not settle; the last fit is kept\n";
   std::cout << std::flush;
   return 0;
 }

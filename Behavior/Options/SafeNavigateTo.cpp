@@ -32,8 +32,9 @@ std::optional<SafeNavigateToState> SafeNavigateTo::next() {
       ++index_;
       return S::walk;  // re-entered: the state time restarts for the next waypoint
     case S::finished:
-      // index_ still names the last waypoint: walk back to it when moved too far away.
-      if (params_.return_distance_m > 0.0 && pose_ok && !params_.waypoints.empty() &&
+      // index_ still names the last waypoint (none: distance 0): walk back to it when moved
+      // too far away.
+      if (params_.return_distance_m > 0.0 && pose_ok &&
           distanceToWaypoint() > std::max(params_.return_distance_m, params_.arrival_tolerance_m))
         return S::walk;
       return std::nullopt;
