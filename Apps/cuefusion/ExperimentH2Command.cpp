@@ -5,7 +5,9 @@
 #include <random>
 
 #include "Apps/Common/Arguments.h"
+#include "Apps/Common/BearingTriangulation.h"
 #include "Apps/Common/Command.h"
+#include "Apps/Common/PersistentError.h"
 #include "Apps/cuefusion/FusionRig.h"
 #include "Framework/ConfigPaths.h"
 #include "Framework/Math/Pose2DMath.h"
@@ -31,6 +33,17 @@ const TrackedObstacle* trackOf(const TrackedObstacles& tracks, const GroundTruth
 }
 
 nlohmann::json statJson(const fusion::Stat& s) { return {{"mean", s.mean}, {"std", s.std}}; }
+
+nlohmann::json persistentJson(const PersistentError& e) {
+  return {{"trial_bias_rms_cm", e.between_rms * 100},
+          {"trial_bias_mean_abs_cm", e.mean_abs_bias * 100},
+          {"within_trial_rms_cm", e.within_rms * 100}};
+}
+
+void printPersistent(const char* name, const PersistentError& e) {
+  std::printf("  %-30s %8.1f %14.1f %19.1f\n", name, e.between_rms * 100, e.mean_abs_bias * 100,
+              e.within_rms * 100);
+}
 
 int runExperimentH2(const std::vector<std::string>& argv) {
   Arguments args("experiment h2",
@@ -87,6 +100,13 @@ int runExperimentH2(const std::vector<std::string>& argv) {
   std::vector<double> bias_corrected;
   std::vector<double> kalman_only;
   std::vector<double> with;
+  // A still obstacle only: every VM bearing of the trial so far, intersected by least squares.
+  const bool still = obstacle_speed_mps == 0.0;
+  std::vector<double> bearing_only;
+  int bearing_only_degenerate = 0;
+  // Signed errors per trial: what persists within a trial is the floor of any average of them.
+  std::vector<std::vector<double>> measured_by_trial(static_cast<std::size_t>(trials));
+  std::vector<std::vector<double>> tracked_by_trial(static_cast<std::size_t>(trials));
   for (int trial = 0; trial < trials; ++trial) {
     Pose2D start;
     start.translation_m = {-3.2, -2.2 + 0.6 * unit(rng)};
@@ -109,6 +129,7 @@ int runExperimentH2(const std::vector<std::string>& argv) {
     TrackedObstacles tracks;
     TrackedObstacles smoothed;
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+    std::vector<BearingRay> rays;
     for (int cycle = 0; cycle < cycles; ++cycle) {
       // The obstacle walks randomly: a new heading and speed (<= 0.15 m/s) every second.
       if (cycle % 30 == 0) {
@@ -122,13 +143,17 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       rig.step();
       tracker->update(tracks);
       smoother->update(smoothed);
+      const fusion::SchemeFrame vm = fusion::matchVision(Scheme::vm, rig.features().obstacles,
+                                                         rig.truth(), rig.cameraRendered(), limits);
+      const Pose2D& robot = rig.truth().robot_pose;
+      if (still && !vm.matched.empty())
+        rays.push_back(
+            {robot.translation_m, robot.rotation_rad + vm.matched.front().measured_bearing_rad});
       if (cycle < first_scored) continue;
       const GroundTruthObstacle* truth = nullptr;
       for (const auto& o : rig.truth().obstacles)
         if (o.id == 1) truth = &o;
       if (truth == nullptr || truth->distance_m < 1.5) continue;
-      const fusion::SchemeFrame vm = fusion::matchVision(Scheme::vm, rig.features().obstacles,
-                                                         rig.truth(), rig.cameraRendered(), limits);
       if (vm.matched.empty()) continue;  // scored where VM detected the obstacle
       const TrackedObstacle* track = trackOf(tracks, *truth);
       const TrackedObstacle* smooth = trackOf(smoothed, *truth);
@@ -139,6 +164,15 @@ int runExperimentH2(const std::vector<std::string>& argv) {
           std::abs(m.measured_distance_m - models[Scheme::vm].distance.offset - m.true_distance_m));
       kalman_only.push_back(std::abs(smooth->distance_m - truth->distance_m));
       with.push_back(std::abs(track->distance_m - truth->distance_m));
+      const auto t = static_cast<std::size_t>(trial);
+      measured_by_trial[t].push_back(m.measured_distance_m - models[Scheme::vm].distance.offset -
+                                     m.true_distance_m);
+      tracked_by_trial[t].push_back(track->distance_m - truth->distance_m);
+      if (!still) continue;
+      if (const auto point = intersectBearings(rays))
+        bearing_only.push_back(std::abs((*point - robot.translation_m).norm() - truth->distance_m));
+      else
+        ++bearing_only_degenerate;
     }
     if ((trial + 1) % 10 == 0)
       std::cerr << "experiment h2: " << trial + 1 << "/" << trials << " trials\n";
@@ -148,12 +182,22 @@ int runExperimentH2(const std::vector<std::string>& argv) {
   const fusion::Stat s_with = fusion::stat(with);
   const fusion::Stat s_bias = fusion::stat(bias_corrected);
   const fusion::Stat s_kalman = fusion::stat(kalman_only);
+  const PersistentError measured_split = splitPersistentError(measured_by_trial);
+  const PersistentError tracked_split = splitPersistentError(tracked_by_trial);
+  const fusion::Stat s_bearing_only = fusion::stat(bearing_only);
   if (args.has("json")) {
     nlohmann::json j{
         {"without_cm", statJson({s_without.mean * 100, s_without.std * 100, 0})},
         {"with_cm", statJson({s_with.mean * 100, s_with.std * 100, 0})},
         {"bias_corrected_cm", statJson({s_bias.mean * 100, s_bias.std * 100, 0})},
         {"kalman_without_cues_cm", statJson({s_kalman.mean * 100, s_kalman.std * 100, 0})},
+        {"persistent",
+         {{"bias_corrected_measurement", persistentJson(measured_split)},
+          {"with", persistentJson(tracked_split)}}},
+        {"bearing_only_cm",
+         bearing_only.empty() ? nlohmann::json(nullptr)
+                              : statJson({s_bearing_only.mean * 100, s_bearing_only.std * 100, 0})},
+        {"bearing_only_degenerate_frames", bearing_only_degenerate},
         {"scored_frames", with.size()},
         {"trials", trials},
         {"seed", seed},
@@ -182,6 +226,17 @@ int runExperimentH2(const std::vector<std::string>& argv) {
               s_kalman.std * 100);
   std::printf("  reduction: %.1fx (paper %.1fx; target >= 4x)\n", s_without.mean / s_with.mean,
               87.4 / 21.7);
+  std::printf("  signed error by trial (cm)     bias rms   mean |bias|   within-trial rms\n");
+  printPersistent("bias-corrected measurement", measured_split);
+  printPersistent("with temporal cues", tracked_split);
+  std::printf(
+      "  (averaging a trial's measurements leaves its bias: the floor without other cues)\n");
+  if (still)
+    std::printf(
+        "  bearings alone (least squares over the trial so far): %.1f +- %.1f cm on %zu frames "
+        "(%d too parallel)\n",
+        s_bearing_only.mean * 100, s_bearing_only.std * 100, bearing_only.size(),
+        bearing_only_degenerate);
   return 0;
 }
 

@@ -37,6 +37,30 @@ TEST(ExperimentH2, JsonHasTheErrorsWithoutAndWithTemporalCues) {
   EXPECT_GT(h2["scored_frames"].get<int>(), 0);
 }
 
+TEST(ExperimentH2, JsonSplitsEachErrorIntoTheTrialsBiasAndItsScatter) {
+  const nlohmann::json h2 = run("experiment h2 --trials 3 --seed 1");
+  ASSERT_FALSE(h2.is_discarded());
+  for (const char* what : {"bias_corrected_measurement", "with"}) {
+    const nlohmann::json& split = h2["persistent"][what];
+    ASSERT_TRUE(split.is_object()) << what << ": " << h2.dump();
+    const double rms = split["trial_bias_rms_cm"].get<double>();
+    const double mean_abs = split["trial_bias_mean_abs_cm"].get<double>();
+    // A mean of magnitudes never exceeds their rms; both are 0 only without any bias.
+    EXPECT_GT(mean_abs, 0.0) << what;
+    EXPECT_LE(mean_abs, rms + 1e-9) << what;
+    EXPECT_GT(split["within_trial_rms_cm"].get<double>(), 0.0) << what;
+  }
+}
+
+TEST(ExperimentH2, BearingsAloneAreTriangulatedOnlyForAStillObstacle) {
+  const nlohmann::json moving = run("experiment h2 --trials 3 --seed 1");
+  ASSERT_FALSE(moving.is_discarded());
+  EXPECT_TRUE(moving["bearing_only_cm"].is_null()) << moving.dump();
+  const nlohmann::json still = run("experiment h2 --trials 3 --seed 1 --obstacle-speed 0");
+  ASSERT_FALSE(still.is_discarded());
+  expectStat(still["bearing_only_cm"], "bearing_only_cm");
+}
+
 TEST(ExperimentH2, ALongerWalkScoresMoreFramesOfTheSameTrials) {
   const nlohmann::json four = run("experiment h2 --trials 3 --seed 1");
   const nlohmann::json eight = run("experiment h2 --trials 3 --seed 1 --duration-s 8");
