@@ -159,15 +159,16 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       const TrackedObstacle* smooth = trackOf(smoothed, *truth);
       if (track == nullptr || smooth == nullptr) continue;
       const auto& m = vm.matched.front();
+      // The learned bias removed, as the tracker removes it.
+      const double measured_error =
+          m.measured_distance_m - models[Scheme::vm].distance.offset - m.true_distance_m;
+      const double tracked_error = track->distance_m - truth->distance_m;
       without.push_back(std::abs(m.measured_distance_m - m.true_distance_m));
-      bias_corrected.push_back(
-          std::abs(m.measured_distance_m - models[Scheme::vm].distance.offset - m.true_distance_m));
+      bias_corrected.push_back(std::abs(measured_error));
       kalman_only.push_back(std::abs(smooth->distance_m - truth->distance_m));
-      with.push_back(std::abs(track->distance_m - truth->distance_m));
-      const auto t = static_cast<std::size_t>(trial);
-      measured_by_trial[t].push_back(m.measured_distance_m - models[Scheme::vm].distance.offset -
-                                     m.true_distance_m);
-      tracked_by_trial[t].push_back(track->distance_m - truth->distance_m);
+      with.push_back(std::abs(tracked_error));
+      measured_by_trial[static_cast<std::size_t>(trial)].push_back(measured_error);
+      tracked_by_trial[static_cast<std::size_t>(trial)].push_back(tracked_error);
       if (!still) continue;
       if (const auto point = intersectBearings(rays))
         bearing_only.push_back(std::abs((*point - robot.translation_m).norm() - truth->distance_m));
