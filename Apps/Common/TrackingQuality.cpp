@@ -2,12 +2,14 @@
 
 #include <Eigen/Dense>
 #include <limits>
+#include <utility>
 
 namespace cuefusion::app {
 
-void TrackingQuality::add(const TrackedObstacles& tracks, const GroundTruth& truth) {
+void TrackingQuality::add(double time_s, const TrackedObstacles& tracks, const GroundTruth& truth) {
   if (!truth.valid) return;
   ++cycles_;
+  recordLastSightings(time_s, tracks, truth);
   for (const auto& o : truth.obstacles) {
     if (!o.is_robot || o.distance_m >= options_.near_m) continue;
     ++near_;
@@ -39,6 +41,38 @@ void TrackingQuality::add(const TrackedObstacles& tracks, const GroundTruth& tru
   }
 }
 
+void TrackingQuality::recordLastSightings(double time_s, const TrackedObstacles& tracks,
+                                          const GroundTruth& truth) {
+  std::map<int, double> pending;
+  for (const auto& t : tracks.obstacles) {
+    if (!t.confirmed) continue;
+    const auto previous = last_sighting_error_.find(t.id);
+    if (t.last_seen_s < time_s) {
+      if (previous == last_sighting_error_.end()) continue;
+      if (time_s - t.last_seen_s >= options_.left_view_after_s) {
+        ++left_view_;
+        left_view_velocity_error_sum_ += previous->second;
+      } else {
+        pending.insert(*previous);
+      }
+      continue;
+    }
+    // Seen this cycle: remember how wrong its velocity is now, if it is a true robot's track.
+    const GroundTruthObstacle* nearest = nullptr;
+    double nearest_m = options_.match_m;
+    for (const auto& o : truth.obstacles) {
+      const double d = (t.position_m - o.position_m).norm();
+      if (o.is_robot && d <= nearest_m) {
+        nearest_m = d;
+        nearest = &o;
+      }
+    }
+    if (nearest != nullptr) pending[t.id] = (t.velocity_mps - nearest->velocity_mps).norm();
+  }
+  // Tracks that were dropped (or left the view) are forgotten with the rest.
+  last_sighting_error_ = std::move(pending);
+}
+
 void TrackingQuality::merge(const TrackingQuality& other) {
   cycles_ += other.cycles_;
   near_ += other.near_;
@@ -48,6 +82,8 @@ void TrackingQuality::merge(const TrackingQuality& other) {
   velocity_error_sum_ += other.velocity_error_sum_;
   nees_sum_ += other.nees_sum_;
   phantoms_ += other.phantoms_;
+  left_view_ += other.left_view_;
+  left_view_velocity_error_sum_ += other.left_view_velocity_error_sum_;
 }
 
 nlohmann::json TrackingQuality::summary() const {
@@ -60,7 +96,9 @@ nlohmann::json TrackingQuality::summary() const {
           {"position_error_m", ratio(position_error_sum_, matched_)},
           {"velocity_error_mps", ratio(velocity_error_sum_, matched_)},
           {"position_nees", ratio(nees_sum_, matched_)},
-          {"phantoms_per_cycle", ratio(static_cast<double>(phantoms_), cycles_)}};
+          {"phantoms_per_cycle", ratio(static_cast<double>(phantoms_), cycles_)},
+          {"left_view", left_view_},
+          {"velocity_error_left_view_mps", ratio(left_view_velocity_error_sum_, left_view_)}};
 }
 
 }  // namespace cuefusion::app

@@ -18,6 +18,7 @@
 #include "Apps/Common/Command.h"
 #include "Apps/Common/RateInterval.h"
 #include "Apps/Common/TrackingQuality.h"
+#include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Modeling/TrackedObstacles.h"
 #include "Representations/Sim2D/GroundTruth.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
@@ -138,6 +139,7 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   std::deque<Eigen::Vector2d> recent{sim.robotPose(robot.id).translation_m};  // oldest first
   bool contact_seen = false;
   CollisionContext context;
+  TrackingQuality trial_tracking;  // this run's track ids
   double clearance_at_goal_m = 0.0;
   while (!sim.finished()) {
     sim.runCycle();
@@ -146,7 +148,9 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
     if (Cognition* cognition = sim.cognition(robot.id); cognition != nullptr) {
       Blackboard& bb = cognition->blackboard();
       context.add(sim.time_s(), bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
-      tracking.add(bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
+      // The cognition's own frame time: a track seen this cycle has last_seen_s equal to it.
+      trial_tracking.add(bb.get<FrameInfo>().time_s, bb.get<TrackedObstacles>(),
+                         bb.get<GroundTruth>());
     }
     if (const sim2d::ContactEvent* first = sim.records().front().firstCollision();
         first != nullptr && !contact_seen) {
@@ -175,6 +179,7 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
       if (!stand_at_goal) break;
     }
   }
+  tracking.merge(trial_tracking);
   const sim2d::RobotRecord& record = sim.records().front();
   // Navigation: the contacts until the goal (all of them when it was not reached).
   const auto navigating = [&](const sim2d::ContactEvent& c) {
@@ -410,6 +415,11 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
         policy.c_str(), 100.0 * t["missed_fraction"].get<double>(),
         t["position_error_m"].get<double>(), t["velocity_error_mps"].get<double>(),
         t["position_nees"].get<double>(), t["phantoms_per_cycle"].get<double>());
+    if (!t["velocity_error_left_view_mps"].is_null())
+      std::printf(
+          "%-13s velocity error at the last sighting of %ld tracks that left the view: "
+          "%.3f m/s\n",
+          "", t["left_view"].get<long>(), t["velocity_error_left_view_mps"].get<double>());
   }
   std::printf(
       "paper (§4.3, qualitative): with all cues fused the robot reaches its goal without "
