@@ -143,6 +143,8 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       rig.step();
       tracker->update(tracks);
       smoother->update(smoothed);
+      // Before the scored frames only the bearings-alone reference needs VM's matches.
+      if (cycle < first_scored && !still) continue;
       const fusion::SchemeFrame vm = fusion::matchVision(Scheme::vm, rig.features().obstacles,
                                                          rig.truth(), rig.cameraRendered(), limits);
       const Pose2D& robot = rig.truth().robot_pose;
