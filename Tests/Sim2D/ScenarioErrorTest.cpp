@@ -1,11 +1,8 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 
 #include "Framework/Error.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
+#include "Tests/Support/TempConfig.h"
 
 namespace cuefusion::sim2d {
 namespace {
@@ -24,11 +21,8 @@ predicates:
 
 /// Writes text as a scenario file and returns the ConfigError loading it raises.
 ConfigError loadError(const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("cuefusion_scenario_error_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto file = dir / "scenario.yaml";
-  std::ofstream(file) << text;
+  const test::TempConfig dir;  // removed on return
+  const auto file = dir.write("scenario.yaml", text);
   try {
     (void)loadScenarioFile(file);
   } catch (const ConfigError& e) {
@@ -45,11 +39,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 
 TEST(ScenarioErrors, ValidFileLoadsWithDefaults) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("cuefusion_scenario_valid_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "scenario.yaml") << kValid;
-  const ScenarioSettings s = loadScenarioFile(dir / "scenario.yaml");
+  const test::TempConfig dir;
+  const ScenarioSettings s = loadScenarioFile(dir.write("scenario.yaml", kValid));
   ASSERT_EQ(s.robots.size(), 1U);
   EXPECT_TRUE(s.robots[0].has_target);
   EXPECT_EQ(s.robots[0].name, "robot0");
