@@ -589,6 +589,55 @@ TEST(ObstacleModel, TemporalCuesCorrectNoisyVmDistanceOfStillObstacle) {
   EXPECT_LT(with * 3.0, without);
 }
 
+TEST(ObstacleModel, AssumingAWalkerStillCorruptsItsDistanceTheFiltersMotionDoesNot) {
+  // The robot walks at 0.2 m/s; a walker crosses its path 1 m ahead at 0.15 m/s, seen by VC
+  // and VM with the oracle's noise. Eq. 4 with the walker assumed still until the fixes give
+  // a velocity (the paper's assumption) takes the walker's own motion for parallax; with the
+  // filter's velocity and its uncertainty (temporal_motion_from_filter) the cue does no harm.
+  enum class Cue { none, assumed_still, filter_motion };
+  auto run = [](Cue cue) {
+    Harness h;
+    ObstacleModelParameters p;
+    p.temporal_cues = cue != Cue::none;
+    p.temporal_motion_from_filter = cue == Cue::filter_motion;
+    p.acceleration_std_mps2 = 0.05;
+    h.model.setParameters(p);
+    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
+    models[Scheme::vc].distance.coefficients = {0.8 * 0.15 * 0.8};
+    models[Scheme::vc].bearing->coefficients = {0.8 * 0.05};
+    models[Scheme::vm].distance.coefficients = {0.8 * 0.1 * 0.8};
+    models[Scheme::vm].bearing->coefficients = {0.8 * 0.03};
+    h.model.setErrorModels(models);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> unit(0.0, 1.0);
+    double error_sum = 0.0;
+    int counted = 0;
+    for (int i = 0; i < 180; ++i) {
+      const double t = h.frame.time_s;
+      h.odometry.pose.translation_m = {0.2 * t, 0.0};
+      const Eigen::Vector2d walker(1.0, -0.9 + 0.15 * t);
+      const Eigen::Vector2d rel = inverseTransformPoint(h.odometry.pose, walker);
+      const double bearing = std::atan2(rel.y(), rel.x());
+      h.color.obstacles.push_back(
+          Harness::seen(rel.norm() * (1.0 + 0.15 * unit(rng)), bearing + 0.05 * unit(rng)));
+      h.features.obstacles.push_back(
+          Harness::seen(rel.norm() * (1.0 + 0.1 * unit(rng)), bearing + 0.03 * unit(rng)));
+      h.cycle();
+      if (i >= 60 && h.out.obstacles.size() == 1U) {
+        error_sum += (h.out.obstacles[0].position_m - rel).norm();
+        ++counted;
+      }
+    }
+    EXPECT_EQ(counted, 120);
+    return error_sum / counted;
+  };
+  const double filter_alone = run(Cue::none);
+  const double assumed_still = run(Cue::assumed_still);
+  const double filter_motion = run(Cue::filter_motion);
+  EXPECT_GT(assumed_still, 3.0 * filter_alone);
+  EXPECT_LT(filter_motion, 1.1 * filter_alone);
+}
+
 TEST(ObstacleModel, TurningInPlaceWithStillObstacleCreatesNoVelocity) {
   // The robot turns on the spot at 0.7 rad/s for 12 s; its body sways on a 5 cm circle and
   // creeps forward at 8 cm/s (as a NAO turning in place does), and odometry overstates every

@@ -42,6 +42,7 @@ plausible_speed_mps: 0.5  # faster bootstrapped velocities are rejected
 fix_decorrelation_s: 0.5  # Eq. 4 fixes closer than this count as one
 velocity_bootstrap_min_dt_s: 0.5
 assumed_velocity_std_mps: 0.02
+temporal_motion_from_filter: false  # Eq. 4 assumes the obstacle still until bootstrapped (the paper); true: the filter's velocity -- better tracking of walkers, no navigation change (docs/results-navigation.md, Session 18)
 fusion_weight_exponent: 2.0
 direction_sectors: 36  # TrackedObstacles.direction_unseen_s: how long each 10-degree sector around the robot went unlooked at (0: not reported)
 direction_unseen_cap_s: 30.0

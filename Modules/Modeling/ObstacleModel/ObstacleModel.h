@@ -104,8 +104,16 @@ struct ObstacleModelParameters {
   double plausible_speed_mps = 0.5;
   double fix_decorrelation_s = 0.5;          ///< fixes closer in time than this count as one
   double velocity_bootstrap_min_dt_s = 0.5;  ///< span of corrected positions for a velocity
-  double assumed_velocity_std_mps = 0.02;    ///< Eq. 4 before the velocity is bootstrapped
-  double fusion_weight_exponent = 2.0;       ///< Eq. 3 weights ~ 1/error^this (1: paper's wording)
+  /// Eq. 4 assumes the obstacle still with this std until the fixes give a velocity with a
+  /// smaller std (the bootstrap).
+  double assumed_velocity_std_mps = 0.02;
+  /// Eq. 4's obstacle motion before the fixes give a velocity: still, with
+  /// assumed_velocity_std_mps (false: the paper's "assumed constant"), or the filter's velocity
+  /// with its uncertainty (true). Assumed still, a walker's own motion is taken for parallax:
+  /// near camera-only tracks in the navigation scenes are then 0.11 m off radially against
+  /// 0.08 m (docs/results-navigation.md, "Session 18").
+  bool temporal_motion_from_filter = false;
+  double fusion_weight_exponent = 2.0;  ///< Eq. 3 weights ~ 1/error^this (1: paper's wording)
   /// TrackedObstacles::direction_unseen_s: sectors around the robot (0: not reported) and the
   /// age they are capped at.
   int direction_sectors = 36;
@@ -163,6 +171,7 @@ struct ObstacleModelParameters {
     v("fix_decorrelation_s", fix_decorrelation_s);
     v("velocity_bootstrap_min_dt_s", velocity_bootstrap_min_dt_s);
     v("assumed_velocity_std_mps", assumed_velocity_std_mps);
+    v("temporal_motion_from_filter", temporal_motion_from_filter);
     v("fusion_weight_exponent", fusion_weight_exponent);
   }
 };
