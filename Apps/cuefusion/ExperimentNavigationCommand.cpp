@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -16,6 +17,7 @@
 #include "Apps/Common/CognitionTrace.h"
 #include "Apps/Common/CollisionContext.h"
 #include "Apps/Common/Command.h"
+#include "Apps/Common/OrderedParallel.h"
 #include "Apps/Common/RateInterval.h"
 #include "Apps/Common/TrackingQuality.h"
 #include "Representations/Infrastructure/FrameInfo.h"
@@ -50,6 +52,7 @@ struct Trial {
   /// With --stand-at-goal: robot 0 stood at its goal from arrival to the scenario's end.
   double standing_s = 0.0;
   bool collided_standing = false;  ///< touched anything but the ball while standing there
+  TrackingQuality tracking;        ///< this run's tracking figures, merged in seed order
 };
 
 /// Robot 0 moving away from what it touched faster than this was walked into.
@@ -126,7 +129,7 @@ nlohmann::json stat(const std::vector<double>& values) {
 /// Runs robot 0 through the scenario until it is inside its target zone or time is up (with
 /// stand_at_goal on to the end, counting contacts after the goal apart).
 Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::path& root,
-               const std::string& policy, std::uint64_t seed, bool trace, TrackingQuality& tracking,
+               const std::string& policy, std::uint64_t seed, bool trace,
                bool stand_at_goal = false) {
   sim2d::SimulatorOptions options;
   options.config_root = root;
@@ -139,7 +142,6 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
   std::deque<Eigen::Vector2d> recent{sim.robotPose(robot.id).translation_m};  // oldest first
   bool contact_seen = false;
   CollisionContext context;
-  TrackingQuality trial_tracking;  // this run's track ids
   double clearance_at_goal_m = 0.0;
   while (!sim.finished()) {
     sim.runCycle();
@@ -149,7 +151,7 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
       Blackboard& bb = cognition->blackboard();
       context.add(sim.time_s(), bb.get<TrackedObstacles>(), bb.get<GroundTruth>());
       // The cognition's own frame time: a track seen this cycle has last_seen_s equal to it.
-      trial_tracking.add(bb.get<FrameInfo>().time_s, bb.get<TrackedObstacles>(),
+      trial.tracking.add(bb.get<FrameInfo>().time_s, bb.get<TrackedObstacles>(),
                          bb.get<GroundTruth>());
     }
     if (const sim2d::ContactEvent* first = sim.records().front().firstCollision();
@@ -179,7 +181,6 @@ Trial runTrial(const sim2d::ScenarioSettings& scenario, const std::filesystem::p
       if (!stand_at_goal) break;
     }
   }
-  tracking.merge(trial_tracking);
   const sim2d::RobotRecord& record = sim.records().front();
   // Navigation: the contacts until the goal (all of them when it was not reached).
   const auto navigating = [&](const sim2d::ContactEvent& c) {
@@ -233,6 +234,10 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
           "after reaching the goal robot 0 stands there until the scenario ends (the demo does);\n"
           "contacts then are counted apart (JSON \"standing\"), the navigation figures are\n"
           "unchanged")
+      .option("jobs", "N",
+              "trials run on N threads at once; the output is the same for every N (--trace "
+              "needs 1)",
+              "1")
       .flag("quiet", "no progress on stderr")
       .flag("per-trial", "one line per trial on stderr (seed, outcome, end position)")
       .flag("trace",
@@ -242,6 +247,11 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
   const int first_seed = args.getInt("seed");
   if (trials < 1) throw UsageError("experiment navigation: --trials must be >= 1");
   if (first_seed < 0) throw UsageError("experiment navigation: --seed must be >= 0");
+  const int jobs = args.getInt("jobs");
+  if (jobs < 1) throw UsageError("experiment navigation: --jobs must be >= 1");
+  // Every cycle's trace line goes straight to stderr: trials at once would interleave them.
+  if (jobs > 1 && args.has("trace"))
+    throw UsageError("experiment navigation: --trace prints one trial at a time, use --jobs 1");
   std::vector<std::string> policies;
   {
     for (const std::string& p : args.getList("policies")) {
@@ -279,10 +289,16 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
     // First contacts with a robot: where it was, and whether robot 0 had it (docs/navigation.md).
     nlohmann::json partners = {
         {"ahead", 0}, {"beside", 0}, {"behind", 0}, {"untracked_1s", 0}, {"too_near_1s", 0}};
-    for (int i = 0; i < trials; ++i) {
-      const auto seed = static_cast<std::uint64_t>(first_seed) + static_cast<std::uint64_t>(i);
-      const Trial t = runTrial(scenario, root, policy, seed, args.has("trace"), tracking,
-                               args.has("stand-at-goal"));
+    const auto seed_of = [&](int i) {
+      return static_cast<std::uint64_t>(first_seed) + static_cast<std::uint64_t>(i);
+    };
+    const std::function<Trial(int)> run = [&](int i) {
+      return runTrial(scenario, root, policy, seed_of(i), args.has("trace"),
+                      args.has("stand-at-goal"));
+    };
+    const std::function<void(int, Trial&&)> consume = [&](int i, Trial&& t) {
+      const auto seed = seed_of(i);
+      tracking.merge(t.tracking);
       if (t.reached && args.has("stand-at-goal")) {
         collided_standing.push_back(t.collided_standing ? 1.0 : 0.0);
         standing_times.push_back(t.standing_s);
@@ -314,18 +330,18 @@ int runExperimentNavigation(const std::vector<std::string>& argv) {
             t.collided_standing ? ", touched while standing there" : "");
       else if (progress)
         std::fprintf(stderr, "\rnavigation %-9s trial %d/%d", policy.c_str(), i + 1, trials);
-    }
+    };
+    runInOrder(trials, jobs, run, consume);
     if (progress && !args.has("per-trial")) std::fprintf(stderr, "\n");
     std::optional<nlohmann::json> paired;
     if (args.has("baseline-config")) {
       const std::filesystem::path baseline_root = args.get("baseline-config");
-      TrackingQuality unused;
       std::vector<Trial> baseline;
       baseline.reserve(static_cast<std::size_t>(trials));
-      for (int i = 0; i < trials; ++i)
-        baseline.push_back(runTrial(
-            scenario, baseline_root, policy,
-            static_cast<std::uint64_t>(first_seed) + static_cast<std::uint64_t>(i), false, unused));
+      runInOrder<Trial>(
+          trials, jobs,
+          [&](int i) { return runTrial(scenario, baseline_root, policy, seed_of(i), false); },
+          [&](int, Trial&& t) { baseline.push_back(std::move(t)); });
       paired = pairedAgainstBaseline(collided, reached, baseline);
     }
     nlohmann::json collision_rate = stat(collided);
