@@ -50,6 +50,33 @@ class Harness {
   TrackedObstacles out;
 };
 
+/// Error models that match OracleNoise at distance_m (mean
+/// |error| = 0.8 std).
+SchemeErrorModels oracleNoiseModels(double distance_m) {
+  SchemeErrorModels models = SchemeErrorModels::paperDefaults();
+  models[Scheme::vc].distance.coefficients = {0.8 * 0.15 * distance_m};
+  models[Scheme::vc].bearing->coefficients = {0.8 * 0.05};
+  models[Scheme::vm].distance.coefficients = {0.8 * 0.1 * distance_m};
+  models[Scheme::vm].bearing->coefficients = {0.8 * 0.03};
+  return models;
+}
+
+/// VC and VM measurements with PerceptOracle's default noise: 15 % / 10 % of the distance,
+/// 0.05 / 0.03 rad.
+struct OracleNoise {
+  explicit OracleNoise(std::uint64_t seed) : rng(seed) {}
+  /// This cycle's VC and VM percepts of an obstacle at `relative` (robot frame).
+  void see(Harness& h, const Eigen::Vector2d& relative) {
+    const double bearing = std::atan2(relative.y(), relative.x());
+    h.color.obstacles.push_back(
+        Harness::seen(relative.norm() * (1.0 + 0.15 * unit(rng)), bearing + 0.05 * unit(rng)));
+    h.features.obstacles.push_back(
+        Harness::seen(relative.norm() * (1.0 + 0.1 * unit(rng)), bearing + 0.03 * unit(rng)));
+  }
+  std::mt19937_64 rng;
+  std::normal_distribution<double> unit{0.0, 1.0};
+};
+
 /// Default parameters, but every track is reported from its first update.
 ObstacleModelParameters reportedAfterOneUpdate() {
   ObstacleModelParameters p;
@@ -602,14 +629,8 @@ TEST(ObstacleModel, AssumingAWalkerStillCorruptsItsDistanceTheFiltersMotionDoesN
     p.temporal_motion_from_filter = cue == Cue::filter_motion;
     p.acceleration_std_mps2 = 0.05;
     h.model.setParameters(p);
-    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
-    models[Scheme::vc].distance.coefficients = {0.8 * 0.15 * 0.8};
-    models[Scheme::vc].bearing->coefficients = {0.8 * 0.05};
-    models[Scheme::vm].distance.coefficients = {0.8 * 0.1 * 0.8};
-    models[Scheme::vm].bearing->coefficients = {0.8 * 0.03};
-    h.model.setErrorModels(models);
-    std::mt19937_64 rng(5);
-    std::normal_distribution<double> unit(0.0, 1.0);
+    h.model.setErrorModels(oracleNoiseModels(0.8));
+    OracleNoise camera(5);
     double error_sum = 0.0;
     int counted = 0;
     for (int i = 0; i < 180; ++i) {
@@ -617,11 +638,7 @@ TEST(ObstacleModel, AssumingAWalkerStillCorruptsItsDistanceTheFiltersMotionDoesN
       h.odometry.pose.translation_m = {0.2 * t, 0.0};
       const Eigen::Vector2d walker(1.0, -0.9 + 0.15 * t);
       const Eigen::Vector2d rel = inverseTransformPoint(h.odometry.pose, walker);
-      const double bearing = std::atan2(rel.y(), rel.x());
-      h.color.obstacles.push_back(
-          Harness::seen(rel.norm() * (1.0 + 0.15 * unit(rng)), bearing + 0.05 * unit(rng)));
-      h.features.obstacles.push_back(
-          Harness::seen(rel.norm() * (1.0 + 0.1 * unit(rng)), bearing + 0.03 * unit(rng)));
+      camera.see(h, rel);
       h.cycle();
       if (i >= 60 && h.out.obstacles.size() == 1U) {
         error_sum += (h.out.obstacles[0].position_m - rel).norm();
@@ -656,15 +673,8 @@ TEST(ObstacleModel, TurningInPlaceWithStillObstacleCreatesNoVelocity) {
     ObstacleModelParameters p;
     p.temporal_cues = temporal;
     h.model.setParameters(p);
-    // Error models that match the noise below (mean |error| = 0.8 std, at 2.6 m).
-    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
-    models[Scheme::vc].distance.coefficients = {0.8 * 0.15 * 2.6};
-    models[Scheme::vc].bearing->coefficients = {0.8 * 0.05};
-    models[Scheme::vm].distance.coefficients = {0.8 * 0.1 * 2.6};
-    models[Scheme::vm].bearing->coefficients = {0.8 * 0.03};
-    h.model.setErrorModels(models);
-    std::mt19937_64 rng(11);
-    std::normal_distribution<double> unit(0.0, 1.0);
+    h.model.setErrorModels(oracleNoiseModels(2.6));
+    OracleNoise camera(11);
     const Eigen::Vector2d obstacle(2.5, 0.8);
     double odometry_heading = 0.0;
     Eigen::Vector2d odometry_position = Eigen::Vector2d::Zero();
@@ -686,12 +696,7 @@ TEST(ObstacleModel, TurningInPlaceWithStillObstacleCreatesNoVelocity) {
       const Eigen::Vector2d rel = inverseTransformPoint(truth, obstacle);
       const double bearing = std::atan2(rel.y(), rel.x());
       h.joints.head_yaw_rad = std::clamp(bearing, -2.08, 2.08);
-      if (std::abs(bearing - h.joints.head_yaw_rad) < 0.42) {
-        h.color.obstacles.push_back(
-            Harness::seen(rel.norm() * (1.0 + 0.15 * unit(rng)), bearing + 0.05 * unit(rng)));
-        h.features.obstacles.push_back(
-            Harness::seen(rel.norm() * (1.0 + 0.1 * unit(rng)), bearing + 0.03 * unit(rng)));
-      }
+      if (std::abs(bearing - h.joints.head_yaw_rad) < 0.42) camera.see(h, rel);
       h.cycle();
       for (const auto& o : h.out.obstacles) {
         ++outcome.reported;
