@@ -3,12 +3,12 @@
 # --out Config/Learned/error_models_oracle.yaml`. Otherwise as Config/Default/ObstacleModel.yaml.
 error_models_file: error_models_oracle.yaml
 stale_time_s: 1.0  # this long in a sensor's view without being seen: removed
-unobserved_stale_time_s: 1.5  # outside every sensor's view: predicted this long (4 s: fewer goals, docs/results-navigation.md)
+unobserved_stale_time_s: 2.0  # outside every sensor's view: predicted this long (1.5 before session 18; 4 s: fewer goals, docs/results-navigation.md)
 near_memory_distance_m: 0.8  # nearer than this (a 0.2 m/s walker reaches contact within 2.5 s) ...
 near_unobserved_stale_time_s: 5.0  # ... predicted this long outside every view: fewer collisions beside the robot, docs/results-navigation.md, Session 11
 tentative_stale_time_s: 0.3  # tracks with fewer than confirmed_updates: removed after this unseen
 confirmed_updates: 5
-reacquire_after_s: 0.5  # seen again after this long: the velocity restarts at 0
+reacquire_after_s: 2.0  # seen again after this long: the velocity restarts at 0 (0.5 before session 18: velocities kept across the head's glances, docs/results-navigation.md)
 camera_half_fov_rad: 0.42  # horizontal, around the head yaw
 camera_range_m: 4.0
 camera_min_range_m: 0.45  # PerceptOracle, like the rendered camera, reports no robot nearer (its min_range_m)
@@ -42,7 +42,7 @@ plausible_speed_mps: 0.5  # faster bootstrapped velocities are rejected
 fix_decorrelation_s: 0.5  # Eq. 4 fixes closer than this count as one
 velocity_bootstrap_min_dt_s: 0.5
 assumed_velocity_std_mps: 0.02
-temporal_motion_from_filter: false  # Eq. 4 assumes the obstacle still until bootstrapped (the paper); true: the filter's velocity -- better tracking of walkers, no navigation change (docs/results-navigation.md, Session 18)
+temporal_motion_from_filter: true  # Eq. 4 takes the obstacle's motion from the filter (false: assumed still until bootstrapped, the paper; docs/fusion.md)
 fusion_weight_exponent: 2.0
 direction_sectors: 36  # TrackedObstacles.direction_unseen_s: how long each 10-degree sector around the robot went unlooked at (0: not reported)
 direction_unseen_cap_s: 30.0
