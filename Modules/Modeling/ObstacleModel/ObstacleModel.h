@@ -109,9 +109,9 @@ struct ObstacleModelParameters {
   double assumed_velocity_std_mps = 0.02;
   /// Eq. 4's obstacle motion before the fixes give a velocity: still, with
   /// assumed_velocity_std_mps (false: the paper's "assumed constant"), or the filter's velocity
-  /// with its uncertainty (true). Assumed still, a walker's own motion is taken for parallax:
-  /// near camera-only tracks in the navigation scenes are then 0.11 m off radially against
-  /// 0.08 m (docs/results-navigation.md, "Session 18").
+  /// with its uncertainty (true, Config/). Assumed still, a walker's own motion is taken for
+  /// parallax: near camera-only tracks in the navigation scenes are then 0.11 m off radially
+  /// against 0.08 m (docs/results-navigation.md, "Session 18").
   bool temporal_motion_from_filter = false;
   double fusion_weight_exponent = 2.0;  ///< Eq. 3 weights ~ 1/error^this (1: paper's wording)
   /// TrackedObstacles::direction_unseen_s: sectors around the robot (0: not reported) and the
