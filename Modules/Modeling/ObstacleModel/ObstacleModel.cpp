@@ -1,11 +1,11 @@
 #include "Modules/Modeling/ObstacleModel/ObstacleModel.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <tuple>
 
+#include "Framework/Math/CovarianceMath.h"
 #include "Framework/Math/Pose2DMath.h"
 #include "Framework/ModuleRegistry.h"
 
@@ -122,7 +122,15 @@ double ObstacleModel::rangeVariance(const FusedMeasurement& m) const {
 
 ObstacleModel::CueVelocity ObstacleModel::cueVelocity(const Track& track) const {
   CueVelocity cue;
-  cue.std_mps = params.assumed_velocity_std_mps;
+  if (params.temporal_motion_from_filter) {
+    // Until the fixes measure it, the obstacle's motion between the bearings is what the
+    // filter knows of it: its velocity, with the larger axis of that velocity's uncertainty
+    // (an obstacle assumed still that walks puts its own motion into the parallax).
+    cue.velocity_mps = track.filter.velocity();
+    cue.std_mps = majorAxisSigma(track.filter.velocityCovariance());
+  } else {
+    cue.std_mps = params.assumed_velocity_std_mps;
+  }
   if (track.fixes.size() < 3) return cue;
   const double span = track.fixes.back().time_s - track.fixes.front().time_s;
   if (span < params.velocity_bootstrap_min_dt_s) return cue;
@@ -223,15 +231,7 @@ double ObstacleModel::applyTemporalCue(Track& track, FusedMeasurement& m, double
   const TriangulationLimits limits{params.temporal_min_baseline_m, params.temporal_min_parallax_rad,
                                    params.max_distance_m};
   const double bearing_std = params.abs_error_to_std * m.bearing_error_rad;
-  CueVelocity velocity = cueVelocity(track);
-  if (!velocity.estimated && params.temporal_motion_from_filter) {
-    // Until the fixes measure it, the obstacle's motion between the bearings is what the
-    // filter knows of it: its velocity, with the larger axis of that velocity's uncertainty
-    // (an obstacle assumed still that walks puts its own motion into the parallax).
-    velocity.velocity_mps = track.filter.velocity();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(track.filter.velocityCovariance());
-    velocity.std_mps = std::sqrt(std::max(axes.eigenvalues().maxCoeff(), 0.0));
-  }
+  const CueVelocity velocity = cueVelocity(track);
   const Eigen::Vector2d predicted = track.filter.position();
   const Eigen::Vector2d radial =
       predicted.norm() > 1e-6 ? Eigen::Vector2d(predicted.normalized()) : Eigen::Vector2d::UnitX();

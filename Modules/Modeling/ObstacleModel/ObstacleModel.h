@@ -217,7 +217,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
     double var_m2 = 0.0;
   };
   /// The obstacle's own velocity (robot frame) from its corrected positions, with its std;
-  /// zero with assumed_velocity_std_mps until enough fixes exist ("assumed constant").
+  /// until enough fixes exist the assumed motion: the filter's velocity and its major-axis
+  /// std (temporal_motion_from_filter), else zero with assumed_velocity_std_mps.
   struct CueVelocity {
     Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
     double std_mps = 0.0;

@@ -1,11 +1,11 @@
 #include "Modules/Motion/PotentialField/PotentialFieldNavigator.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
 
+#include "Framework/Math/CovarianceMath.h"
 #include "Framework/Math/DirectionSectors.h"
 #include "Framework/Math/Pose2DMath.h"
 
@@ -24,13 +24,6 @@ bool young(const FieldObstacle& o, const PotentialFieldParameters& p) {
 bool finite(const FieldObstacle& o) {
   return o.position_m.allFinite() && o.velocity_mps.allFinite() && o.covariance.allFinite() &&
          o.velocity_covariance.allFinite();
-}
-
-/// Standard deviation along the covariance's major axis.
-double majorAxisSigma(const Eigen::Matrix2d& covariance) {
-  const Eigen::Matrix2d symmetric = 0.5 * (covariance + covariance.transpose());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(symmetric, Eigen::EigenvaluesOnly);
-  return std::sqrt(std::max(0.0, solver.eigenvalues().maxCoeff()));
 }
 
 /// Noisy track velocities: only the part that stands out of the std counts, and that is
