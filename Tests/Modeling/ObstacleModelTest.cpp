@@ -348,6 +348,21 @@ TEST(ObstacleModel, TrackTooNearForTheCameraIsNotMissedByIt) {
   EXPECT_EQ(tracksAfterSilence(near, 0.4, true, near.unobserved_stale_time_s + 0.1), 0U);
 }
 
+TEST(ObstacleModel, TrackThatMayBeTooNearForTheCameraIsNotMissedByIt) {
+  // A robot tracked 0.5 m away, just beyond camera_min_range_m, but with a few centimetres of
+  // radial std: it may be nearer than the camera sees. With camera_near_edge_sigmas the camera
+  // misses it only if that many stds of it lie beyond the near edge; a far track still goes.
+  ObstacleModelParameters mean_only;
+  mean_only.camera_min_range_m = 0.45;
+  ObstacleModelParameters margin = mean_only;
+  margin.camera_near_edge_sigmas = 2.0;
+  const double between = 0.5 * (margin.stale_time_s + margin.unobserved_stale_time_s);
+  EXPECT_EQ(tracksAfterSilence(mean_only, 0.5, true, between), 0U) << "its mean is in view";
+  EXPECT_EQ(tracksAfterSilence(margin, 0.5, true, between), 1U) << "it may be too near";
+  EXPECT_EQ(tracksAfterSilence(margin, 2.5, true, between), 0U) << "far: clearly in view";
+  EXPECT_EQ(tracksAfterSilence(margin, 0.5, true, margin.unobserved_stale_time_s + 0.1), 0U);
+}
+
 TEST(ObstacleModel, UnseenTrackNearTheRobotIsRememberedLonger) {
   // Out of every sensor's view (no image processed), a track within near_memory_distance_m is
   // predicted for near_unobserved_stale_time_s, a farther one for unobserved_stale_time_s.

@@ -183,14 +183,23 @@ ObstacleModel::CueVelocity ObstacleModel::cueVelocity(const Track& track) const 
   return cue;
 }
 
-bool ObstacleModel::observable(const Eigen::Vector2d& position_m) const {
+bool ObstacleModel::observable(const Eigen::Vector2d& position_m,
+                               const Eigen::Matrix2d& covariance) const {
   const double distance = position_m.norm();
   const double bearing = std::atan2(position_m.y(), position_m.x());
+  // The margin at the camera's near edge: the track's std along its line of sight, times the
+  // sigmas.
+  double radial_m = 0.0;
+  if (params.camera_near_edge_sigmas > 0.0 && distance > 1e-6) {
+    const Eigen::Vector2d along = position_m / distance;
+    radial_m =
+        params.camera_near_edge_sigmas * std::sqrt(std::max(0.0, along.dot(covariance * along)));
+  }
   // No image processed this cycle (a camera scheme that stopped or is not configured): the
   // camera saw nothing, so it did not miss the track either.
   const bool camera_running = color->image_processed || features->image_processed;
   const bool by_camera =
-      camera_running && distance >= params.camera_min_range_m &&
+      camera_running && distance - radial_m >= params.camera_min_range_m &&
       distance <= params.camera_range_m &&
       std::abs(normalizeAngle(bearing - joints->head_yaw_rad)) <= params.camera_half_fov_rad;
   // The sonar reports the first echo of each cone: beyond it (and in a dropout) it sees
@@ -513,7 +522,7 @@ void ObstacleModel::update(TrackedObstacles& out) {
   for (auto& track : tracks_) {
     if (track.last_seen_s == now)
       track.missed_s = 0.0;
-    else if (observable(track.filter.position()))
+    else if (observable(track.filter.position(), track.filter.positionCovariance()))
       track.missed_s += dt;
   }
   std::erase_if(tracks_, [&](const Track& t) {

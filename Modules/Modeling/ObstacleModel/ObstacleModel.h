@@ -43,6 +43,12 @@ struct ObstacleModelParameters {
   /// `crossing`: a detection in 30 % of the frames at 0.3-0.4 m, 71 % at 0.4-0.5 m, >= 85 %
   /// beyond), so the camera does not count them as missed; 0: it sees at any distance.
   double camera_min_range_m = 0.45;
+  /// The camera misses a track only if this many stds of its range (along the line of sight)
+  /// lie beyond camera_min_range_m (0: its mean alone). A walker 0.38 m beside the robot,
+  /// tracked 0.1 m too far, is otherwise "missed" by a camera that cannot see it that near,
+  /// and dropped while it is about to touch. (Margins on the other edges of the views cost
+  /// collisions: docs/results-navigation.md, Session 19.)
+  double camera_near_edge_sigmas = 0.0;
   double sonar_range_m = 1.2;  ///< centre distance the sonar reliably sees within
   int max_tracks = 16;
   int min_updates = 2;  ///< tracks are reported after this many updates (confirmed: see above)
@@ -133,6 +139,7 @@ struct ObstacleModelParameters {
     v("camera_half_fov_rad", camera_half_fov_rad);
     v("camera_range_m", camera_range_m);
     v("camera_min_range_m", camera_min_range_m);
+    v("camera_near_edge_sigmas", camera_near_edge_sigmas);
     v("sonar_range_m", sonar_range_m);
     v("max_tracks", max_tracks);
     v("min_updates", min_updates);
@@ -262,8 +269,10 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   /// Merges duplicate and occluded tracks into the track they belong to; returns how many.
   int mergeTracks();
   /// Whether a sensor should have seen this track now: inside the view of a camera that
-  /// processed an image this cycle, or inside a sonar cone and not beyond its first echo.
-  [[nodiscard]] bool observable(const Eigen::Vector2d& position_m) const;
+  /// processed an image this cycle (with camera_near_edge_sigmas of its range beyond the near
+  /// edge), or inside a sonar cone and not beyond its first echo.
+  [[nodiscard]] bool observable(const Eigen::Vector2d& position_m,
+                                const Eigen::Matrix2d& covariance) const;
   [[nodiscard]] CueVelocity cueVelocity(const Track& track) const;
   /// Marks the directions the camera (when it processed an image) and the sonar cones (when
   /// they read) looked at this cycle.
