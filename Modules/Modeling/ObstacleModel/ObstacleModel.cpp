@@ -189,17 +189,15 @@ bool ObstacleModel::observable(const Eigen::Vector2d& position_m,
   const double bearing = std::atan2(position_m.y(), position_m.x());
   // The margin at the camera's near edge: the track's std along its line of sight, times the
   // sigmas.
-  double radial_m = 0.0;
-  if (params.camera_near_edge_sigmas > 0.0 && distance > 1e-6) {
-    const Eigen::Vector2d along = position_m / distance;
-    radial_m =
-        params.camera_near_edge_sigmas * std::sqrt(std::max(0.0, along.dot(covariance * along)));
-  }
+  const double near_margin_m =
+      params.camera_near_edge_sigmas > 0.0
+          ? params.camera_near_edge_sigmas * polarStd(position_m, covariance).distance_std_m
+          : 0.0;
   // No image processed this cycle (a camera scheme that stopped or is not configured): the
   // camera saw nothing, so it did not miss the track either.
   const bool camera_running = color->image_processed || features->image_processed;
   const bool by_camera =
-      camera_running && distance - radial_m >= params.camera_min_range_m &&
+      camera_running && distance - near_margin_m >= params.camera_min_range_m &&
       distance <= params.camera_range_m &&
       std::abs(normalizeAngle(bearing - joints->head_yaw_rad)) <= params.camera_half_fov_rad;
   // The sonar reports the first echo of each cone: beyond it (and in a dropout) it sees
