@@ -35,6 +35,9 @@ struct ColorSegmentation {
   int width_px = 0;
   int height_px = 0;
   cv::Mat labels;  ///< CV_8U, one ColorClass per pixel
+  /// Per-channel (B, G, R) lighting correction estimated from the field (1: none estimated).
+  cv::Vec3d illumination_factors_bgr{1.0, 1.0, 1.0};
+  bool illumination_corrected = false;  ///< the labels come from the corrected image
   std::vector<ColorRun> runs;
   std::vector<ColorRegion> regions;
 };

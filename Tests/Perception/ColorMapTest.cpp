@@ -361,6 +361,9 @@ class ColorMapModuleTest : public ::testing::Test {
     ColorTableLearner learner;
     learner.addBgr(bgr, classes);
     module.setTable(learner.learn({}));
+    ColorMapParameters parameters;
+    parameters.illumination.reference_field_bgr = {40, 140, 50};  // the stripes' field
+    module.setParameters(parameters);
     info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
     matrix.camera_to_robot = cameraToRobot(HeadKinematics{}, 0.0, 0.3);
     matrix.valid = true;

@@ -1,10 +1,16 @@
 #include "Modules/Perception/ColorMap/ColorMap.h"
 
+#include <string>
+
+#include "Framework/Error.h"
 #include "Framework/ModuleRegistry.h"
 
 namespace cuefusion {
 
 void ColorMap::start(const ModuleContext& context) {
+  if (const std::string problem = illuminationParameterProblem(params.illumination);
+      !problem.empty())
+    throw Error("ColorMap illumination." + problem);
   table_ = ColorTable::load(context.paths.learned(params.table_file));
 }
 
@@ -16,8 +22,18 @@ void ColorMap::segment() {
     ++bad_images_;
     return;
   }
+  const IlluminationEstimate light = estimateIllumination(params.illumination, table_, bgr);
+  work_.illumination_factors_bgr = light.factors_bgr;
+  work_.illumination_corrected = light.applied;
+  if (params.illumination.enabled && !light.field_seen) ++fieldless_frames_;
   // A fresh label buffer each cycle: last cycle's segmentation may still share the old one.
-  table_.classifyBgr(bgr, work_.labels);
+  if (light.applied) {
+    ++corrected_frames_;
+    applyIllumination(bgr, light.factors_bgr, corrected_);
+    table_.classifyBgr(corrected_, work_.labels);
+  } else {
+    table_.classifyBgr(bgr, work_.labels);
+  }
   ColorSegmenterParameters segmenter;
   segmenter.min_region_pixels = params.min_region_pixels;
   segmentLabels(segmenter, work_);
