@@ -205,8 +205,11 @@ int runDistance(const std::string& scheme, const std::vector<std::string>& argv)
                    {"bearing_deg", summary(errors.bearing, 180.0 / 3.14159265358979)}};
   if (vm)
     j["implausible_groups"] = vm_detector.counters().implausible;
-  else
+  else {
     j["implausible_robots"] = vc_detector.implausibleRobots();
+    j["illumination_corrected_images"] = vc_detector.illuminationCorrectedFrames();
+    j["images_without_field_for_illumination"] = vc_detector.framesWithoutFieldForIllumination();
+  }
   if (args.has("json")) {
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -220,8 +223,11 @@ int runDistance(const std::string& scheme, const std::vector<std::string>& argv)
     std::printf("  obstacle groups not located as implausible: %ld\n",
                 vm_detector.counters().implausible);
   else
-    std::printf("  robot candidates dropped as implausible: %ld\n",
-                vc_detector.implausibleRobots());
+    std::printf(
+        "  robot candidates dropped as implausible: %ld; images corrected for the lighting: %ld, "
+        "with too little field to tell: %ld\n",
+        vc_detector.implausibleRobots(), vc_detector.illuminationCorrectedFrames(),
+        vc_detector.framesWithoutFieldForIllumination());
   for (const char* key : {"distance_cm", "bearing_deg"}) {
     const auto& q = j[key];
     std::printf(
