@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <string>
+
+#include "Framework/Error.h"
 #include "Modules/Infrastructure/PerceptOracle/PerceptOracle.h"
 
 namespace cuefusion {
@@ -98,6 +101,56 @@ TEST(PerceptOracle, DetectionRateAndNoiseAreStatisticallyRight) {
   EXPECT_NEAR(detections / 2000.0, 0.6, 0.04);
   EXPECT_NEAR(sum / detections, 0.0, 0.01);
   EXPECT_NEAR(std::sqrt(sum2 / detections), 0.1, 0.01);
+}
+
+TEST(PerceptOracle, DetectionRateFollowsItsDistanceKnots) {
+  OracleSchemeParameters knots;
+  knots.detection_rate_by_distance = {{0.4, 0.2}, {0.8, 0.9}, {2.0, 0.5}};
+  EXPECT_DOUBLE_EQ(knots.detectionRateAt(0.1), 0.2);  // held before the first knot
+  EXPECT_DOUBLE_EQ(knots.detectionRateAt(0.6), 0.55);
+  EXPECT_DOUBLE_EQ(knots.detectionRateAt(0.8), 0.9);
+  EXPECT_DOUBLE_EQ(knots.detectionRateAt(1.4), 0.7);
+  EXPECT_DOUBLE_EQ(knots.detectionRateAt(3.0), 0.5);                     // and beyond the last
+  EXPECT_DOUBLE_EQ(OracleSchemeParameters{}.detectionRateAt(3.0), 0.9);  // no knots: the rate
+
+  PerceptOracleParameters p = exact();
+  p.color.min_range_m = 0.0;
+  p.color.detection_rate_by_distance = {{0.4, 0.2}, {0.8, 0.9}};
+  Oracle o(p);
+  o.truth.obstacles = {robotAt(1, 0.4, 0.0), robotAt(2, 1.5, 0.2)};
+  int near = 0;
+  int far = 0;
+  for (int cycle = 0; cycle < 4000; ++cycle) {
+    ColorObstaclePercept out;
+    o.module.update(out);
+    for (const auto& percept : out.obstacles) (percept.distance_m < 1.0 ? near : far)++;
+  }
+  EXPECT_NEAR(near / 4000.0, 0.2, 0.02);
+  EXPECT_NEAR(far / 4000.0, 0.9, 0.02);
+}
+
+TEST(PerceptOracle, DistanceKnotsThatCannotWorkStopTheStartNamingTheKey) {
+  const auto startError = [](const PerceptOracleParameters& p) -> std::string {
+    PerceptOracle module;
+    module.setParameters(p);
+    try {
+      module.start(ModuleContext{});
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  PerceptOracleParameters p;
+  EXPECT_EQ(startError(p), "");
+  p.feature.detection_rate_by_distance = {{0.5, 0.3}, {0.4, 0.8}};
+  EXPECT_NE(startError(p).find("feature.detection_rate_by_distance[1]"), std::string::npos);
+  p.feature.detection_rate_by_distance = {{0.5, 1.3}};
+  EXPECT_NE(startError(p).find("rate in [0, 1]"), std::string::npos);
+  p.feature.detection_rate_by_distance = {{0.5}};
+  EXPECT_NE(startError(p).find("[distance_m, rate]"), std::string::npos);
+  p.feature.detection_rate_by_distance.clear();
+  p.sonar.detection_rate_by_distance = {{0.5, 0.5}};
+  EXPECT_NE(startError(p).find("only the camera schemes"), std::string::npos);
 }
 
 TEST(PerceptOracle, SameSeedAndCycleGiveTheSamePercepts) {

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <utility>
 
+#include "Framework/Error.h"
 #include "Framework/Math/Pose2DMath.h"
 #include "Framework/ModuleRegistry.h"
 #include "Sim2D/Rng.h"
@@ -20,7 +23,43 @@ std::mt19937_64 schemeRng(std::uint64_t seed, int robot_id, std::uint64_t scheme
 
 }  // namespace
 
+double OracleSchemeParameters::detectionRateAt(double distance_m) const {
+  const auto& knots = detection_rate_by_distance;
+  if (knots.empty()) return detection_rate;
+  if (distance_m <= knots.front()[0]) return knots.front()[1];
+  for (std::size_t i = 1; i < knots.size(); ++i) {
+    if (distance_m > knots[i][0]) continue;
+    const double t = (distance_m - knots[i - 1][0]) / (knots[i][0] - knots[i - 1][0]);
+    return knots[i - 1][1] + t * (knots[i][1] - knots[i - 1][1]);
+  }
+  return knots.back()[1];
+}
+
+std::string oracleSchemeProblem(const OracleSchemeParameters& scheme) {
+  const auto& knots = scheme.detection_rate_by_distance;
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    const std::string at = "detection_rate_by_distance[" + std::to_string(i) + "]";
+    if (knots[i].size() != 2) return at + " must be [distance_m, rate]";
+    if (!(knots[i][0] >= 0.0) || !(knots[i][1] >= 0.0 && knots[i][1] <= 1.0))
+      return at + " must have a distance >= 0 and a rate in [0, 1], got [" +
+             std::to_string(knots[i][0]) + ", " + std::to_string(knots[i][1]) + "]";
+    if (i > 0 && !(knots[i][0] > knots[i - 1][0]))
+      return at + " must lie beyond the knot before it (ascending distances)";
+  }
+  return {};
+}
+
 void PerceptOracle::start(const ModuleContext& context) {
+  for (const auto& [name, scheme] :
+       {std::pair{"color", &params.color}, std::pair{"feature", &params.feature},
+        std::pair{"sonar", &params.sonar}}) {
+    if (const std::string problem = oracleSchemeProblem(*scheme); !problem.empty())
+      throw Error(std::string("PerceptOracle ") + name + "." + problem);
+  }
+  if (!params.sonar.detection_rate_by_distance.empty())
+    throw Error(
+        "PerceptOracle sonar.detection_rate_by_distance: only the camera schemes (color, "
+        "feature) have one");
   robot_id_ = context.robot_id;
   for (std::uint64_t scheme = 0; scheme < rngs_.size(); ++scheme)
     rngs_[scheme] = schemeRng(params.seed, robot_id_, scheme);
@@ -39,7 +78,7 @@ std::vector<ImageObstacle> PerceptOracle::camera(const OracleSchemeParameters& s
     if (scheme.robots_only && !o.is_robot) continue;
     if (o.distance_m > scheme.max_range_m || o.distance_m < scheme.min_range_m) continue;
     if (std::abs(normalizeAngle(o.bearing_rad - joints->head_yaw_rad)) > half_fov) continue;
-    if (detect >= scheme.detection_rate) continue;
+    if (detect >= scheme.detectionRateAt(o.distance_m)) continue;
     const double dn = normal(rng);
     const double bn = normal(rng);
     ImageObstacle percept;

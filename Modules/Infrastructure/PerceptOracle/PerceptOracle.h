@@ -2,6 +2,8 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "Framework/Module.h"
 #include "Representations/Infrastructure/JointAngles.h"
@@ -24,11 +26,18 @@ struct OracleSchemeParameters {
   /// Camera schemes: nearer obstacles are not reported, as the rendered detectors mostly miss
   /// robots cut off by the image's edges (ObstacleModel camera_min_range_m); 0: any distance.
   double min_range_m = 0.0;
+  /// Camera schemes: [distance_m, rate] knots, ascending in distance; the detection rate is
+  /// interpolated linearly between them and held beyond the ends (empty: detection_rate at
+  /// every distance). How the rendered detectors' rate changes with distance.
+  std::vector<std::vector<double>> detection_rate_by_distance{};
   /// Where the rendered detectors' detection rate falls off (docs/results-navigation.md).
   static constexpr double kRenderedCameraMinRangeM = 0.45;
+  /// The rate at a distance (detection_rate_by_distance, else detection_rate).
+  [[nodiscard]] double detectionRateAt(double distance_m) const;
   template <class V>
   void visit(V& v) {
     v("detection_rate", detection_rate);
+    v("detection_rate_by_distance", detection_rate_by_distance);
     v("false_positive_rate", false_positive_rate);
     v("distance_noise", distance_noise);
     v("bearing_noise_rad", bearing_noise_rad);
@@ -38,6 +47,9 @@ struct OracleSchemeParameters {
     v("min_range_m", min_range_m);
   }
 };
+
+/// Why a scheme's parameters cannot work (empty when they can).
+std::string oracleSchemeProblem(const OracleSchemeParameters& scheme);
 
 /// Parameters of PerceptOracle: one block per scheme (VC, VM, US).
 struct PerceptOracleParameters {
@@ -88,6 +100,8 @@ class PerceptOracle : public Module<PerceptOracleParameters> {
   Provides<FeatureObstaclePercept> feature{this};
   Provides<SonarObstaclePercept> sonar{this};
 
+  /// Seeds the streams; throws cuefusion::Error naming the scheme and key of parameters that
+  /// cannot work.
   void start(const ModuleContext& context) override;
   void update(ColorObstaclePercept& out);
   void update(FeatureObstaclePercept& out);
