@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <string>
+#include <vector>
 
 #include "Framework/Error.h"
 #include "Modules/Infrastructure/PerceptOracle/PerceptOracle.h"
@@ -127,6 +128,27 @@ TEST(PerceptOracle, DetectionRateFollowsItsDistanceKnots) {
   }
   EXPECT_NEAR(near / 4000.0, 0.2, 0.02);
   EXPECT_NEAR(far / 4000.0, 0.9, 0.02);
+}
+
+TEST(PerceptOracle, WithOcclusionARobotBehindANearerOneIsNotReported) {
+  PerceptOracleParameters p = exact();
+  // Robot 2 is behind robot 1 (1 m away, 0.15 m radius: 0.1506 rad of half-width); robot 3
+  // is just beside that.
+  const std::vector<GroundTruthObstacle> scene = {robotAt(1, 1.0, 0.0), robotAt(2, 2.0, 0.1),
+                                                  robotAt(3, 2.0, -0.16)};
+  for (bool occlusion : {false, true}) {
+    p.feature.occlusion = occlusion;
+    Oracle o(p);
+    o.truth.obstacles = scene;
+    FeatureObstaclePercept out;
+    o.module.update(out);
+    std::vector<double> bearings;
+    for (const auto& percept : out.obstacles) bearings.push_back(percept.bearing_rad);
+    if (occlusion)
+      EXPECT_EQ(bearings, (std::vector<double>{0.0, -0.16}));
+    else
+      EXPECT_EQ(bearings, (std::vector<double>{0.0, 0.1, -0.16}));
+  }
 }
 
 TEST(PerceptOracle, DistanceKnotsThatCannotWorkStopTheStartNamingTheKey) {

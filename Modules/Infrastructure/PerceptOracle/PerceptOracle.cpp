@@ -4,6 +4,7 @@
 #include <random>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "Framework/Error.h"
 #include "Framework/Math/Pose2DMath.h"
@@ -13,6 +14,16 @@
 namespace cuefusion {
 
 namespace {
+
+/// Whether a nearer obstacle covers `o`'s bearing (its centre is behind the nearer one's disc).
+bool hidden(const GroundTruthObstacle& o, const std::vector<GroundTruthObstacle>& all) {
+  for (const auto& p : all) {
+    if (p.id == o.id || !(p.distance_m < o.distance_m) || !(p.distance_m > p.radius_m)) continue;
+    const double half_width = std::asin(p.radius_m / p.distance_m);
+    if (std::abs(normalizeAngle(o.bearing_rad - p.bearing_rad)) < half_width) return true;
+  }
+  return false;
+}
 
 /// One stream per (seed, robot, scheme), so the schemes' draws do not disturb each other.
 std::mt19937_64 schemeRng(std::uint64_t seed, int robot_id, std::uint64_t scheme) {
@@ -79,6 +90,7 @@ std::vector<ImageObstacle> PerceptOracle::camera(const OracleSchemeParameters& s
     if (o.distance_m > scheme.max_range_m || o.distance_m < scheme.min_range_m) continue;
     if (std::abs(normalizeAngle(o.bearing_rad - joints->head_yaw_rad)) > half_fov) continue;
     if (detect >= scheme.detectionRateAt(o.distance_m)) continue;
+    if (scheme.occlusion && hidden(o, truth->obstacles)) continue;
     const double dn = normal(rng);
     const double bn = normal(rng);
     ImageObstacle percept;

@@ -30,6 +30,9 @@ struct OracleSchemeParameters {
   /// interpolated linearly between them and held beyond the ends (empty: detection_rate at
   /// every distance). How the rendered detectors' rate changes with distance.
   std::vector<std::vector<double>> detection_rate_by_distance{};
+  /// Camera schemes: an obstacle whose bearing lies within a nearer obstacle's angular
+  /// half-width (its footprint radius seen from the robot) is hidden and not reported.
+  bool occlusion = false;
   /// Where the rendered detectors' detection rate falls off (docs/results-navigation.md).
   static constexpr double kRenderedCameraMinRangeM = 0.45;
   /// The rate at a distance (detection_rate_by_distance, else detection_rate).
@@ -38,6 +41,7 @@ struct OracleSchemeParameters {
   void visit(V& v) {
     v("detection_rate", detection_rate);
     v("detection_rate_by_distance", detection_rate_by_distance);
+    v("occlusion", occlusion);
     v("false_positive_rate", false_positive_rate);
     v("distance_noise", distance_noise);
     v("bearing_noise_rad", bearing_noise_rad);
