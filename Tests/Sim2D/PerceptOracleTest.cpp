@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include <string>
@@ -130,24 +131,29 @@ TEST(PerceptOracle, DetectionRateFollowsItsDistanceKnots) {
   EXPECT_NEAR(far / 4000.0, 0.9, 0.02);
 }
 
-TEST(PerceptOracle, WithOcclusionARobotBehindANearerOneIsNotReported) {
-  PerceptOracleParameters p = exact();
+TEST(PerceptOracle, ARobotBehindANearerOneIsReportedAtTheHiddenRate) {
   // Robot 2 is behind robot 1 (1 m away, 0.15 m radius: 0.1506 rad of half-width); robot 3
   // is just beside that.
   const std::vector<GroundTruthObstacle> scene = {robotAt(1, 1.0, 0.0), robotAt(2, 2.0, 0.1),
                                                   robotAt(3, 2.0, -0.16)};
-  for (bool occlusion : {false, true}) {
-    p.feature.occlusion = occlusion;
+  EXPECT_FALSE(hiddenBehindNearer(scene[0], scene));
+  EXPECT_TRUE(hiddenBehindNearer(scene[1], scene));
+  EXPECT_FALSE(hiddenBehindNearer(scene[2], scene));
+  for (double factor : {1.0, 0.0, 0.3}) {
+    PerceptOracleParameters p = exact();
+    p.feature.hidden_rate_factor = factor;
     Oracle o(p);
     o.truth.obstacles = scene;
-    FeatureObstaclePercept out;
-    o.module.update(out);
-    std::vector<double> bearings;
-    for (const auto& percept : out.obstacles) bearings.push_back(percept.bearing_rad);
-    if (occlusion)
-      EXPECT_EQ(bearings, (std::vector<double>{0.0, -0.16}));
-    else
-      EXPECT_EQ(bearings, (std::vector<double>{0.0, 0.1, -0.16}));
+    std::array<int, 3> reported{};
+    for (int cycle = 0; cycle < 4000; ++cycle) {
+      FeatureObstaclePercept out;
+      o.module.update(out);
+      for (const auto& percept : out.obstacles)
+        ++reported[percept.bearing_rad > 0.05 ? 1 : (percept.bearing_rad < -0.05 ? 2 : 0)];
+    }
+    EXPECT_EQ(reported[0], 4000);
+    EXPECT_NEAR(reported[1] / 4000.0, factor, 0.02) << factor;
+    EXPECT_EQ(reported[2], 4000);
   }
 }
 
@@ -171,6 +177,9 @@ TEST(PerceptOracle, DistanceKnotsThatCannotWorkStopTheStartNamingTheKey) {
   p.feature.detection_rate_by_distance = {{0.5}};
   EXPECT_NE(startError(p).find("[distance_m, rate]"), std::string::npos);
   p.feature.detection_rate_by_distance.clear();
+  p.color.hidden_rate_factor = 1.5;
+  EXPECT_NE(startError(p).find("color.hidden_rate_factor"), std::string::npos);
+  p.color.hidden_rate_factor = 1.0;
   p.sonar.detection_rate_by_distance = {{0.5, 0.5}};
   EXPECT_NE(startError(p).find("only the camera schemes"), std::string::npos);
 }

@@ -15,16 +15,6 @@ namespace cuefusion {
 
 namespace {
 
-/// Whether a nearer obstacle covers `o`'s bearing (its centre is behind the nearer one's disc).
-bool hidden(const GroundTruthObstacle& o, const std::vector<GroundTruthObstacle>& all) {
-  for (const auto& p : all) {
-    if (p.id == o.id || !(p.distance_m < o.distance_m) || !(p.distance_m > p.radius_m)) continue;
-    const double half_width = std::asin(p.radius_m / p.distance_m);
-    if (std::abs(normalizeAngle(o.bearing_rad - p.bearing_rad)) < half_width) return true;
-  }
-  return false;
-}
-
 /// One stream per (seed, robot, scheme), so the schemes' draws do not disturb each other.
 std::mt19937_64 schemeRng(std::uint64_t seed, int robot_id, std::uint64_t scheme) {
   using sim2d::mixSeed;
@@ -33,6 +23,15 @@ std::mt19937_64 schemeRng(std::uint64_t seed, int robot_id, std::uint64_t scheme
 }
 
 }  // namespace
+
+bool hiddenBehindNearer(const GroundTruthObstacle& o, const std::vector<GroundTruthObstacle>& all) {
+  for (const auto& p : all) {
+    if (p.id == o.id || !(p.distance_m < o.distance_m) || !(p.distance_m > p.radius_m)) continue;
+    const double half_width = std::asin(p.radius_m / p.distance_m);
+    if (std::abs(normalizeAngle(o.bearing_rad - p.bearing_rad)) < half_width) return true;
+  }
+  return false;
+}
 
 double OracleSchemeParameters::detectionRateAt(double distance_m) const {
   const auto& knots = detection_rate_by_distance;
@@ -57,6 +56,9 @@ std::string oracleSchemeProblem(const OracleSchemeParameters& scheme) {
     if (i > 0 && !(knots[i][0] > knots[i - 1][0]))
       return at + " must lie beyond the knot before it (ascending distances)";
   }
+  if (!(scheme.hidden_rate_factor >= 0.0 && scheme.hidden_rate_factor <= 1.0))
+    return "hidden_rate_factor must lie in [0, 1], got " +
+           std::to_string(scheme.hidden_rate_factor);
   return {};
 }
 
@@ -89,8 +91,10 @@ std::vector<ImageObstacle> PerceptOracle::camera(const OracleSchemeParameters& s
     if (scheme.robots_only && !o.is_robot) continue;
     if (o.distance_m > scheme.max_range_m || o.distance_m < scheme.min_range_m) continue;
     if (std::abs(normalizeAngle(o.bearing_rad - joints->head_yaw_rad)) > half_fov) continue;
-    if (detect >= scheme.detectionRateAt(o.distance_m)) continue;
-    if (scheme.occlusion && hidden(o, truth->obstacles)) continue;
+    double rate = scheme.detectionRateAt(o.distance_m);
+    if (scheme.hidden_rate_factor != 1.0 && hiddenBehindNearer(o, truth->obstacles))
+      rate *= scheme.hidden_rate_factor;
+    if (detect >= rate) continue;
     const double dn = normal(rng);
     const double bn = normal(rng);
     ImageObstacle percept;

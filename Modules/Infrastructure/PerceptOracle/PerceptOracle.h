@@ -30,9 +30,11 @@ struct OracleSchemeParameters {
   /// interpolated linearly between them and held beyond the ends (empty: detection_rate at
   /// every distance). How the rendered detectors' rate changes with distance.
   std::vector<std::vector<double>> detection_rate_by_distance{};
-  /// Camera schemes: an obstacle whose bearing lies within a nearer obstacle's angular
-  /// half-width (its footprint radius seen from the robot) is hidden and not reported.
-  bool occlusion = false;
+  /// Camera schemes: the detection rate of an obstacle whose bearing lies within a nearer
+  /// obstacle's angular half-width (hiddenBehindNearer) is multiplied by this (1: occlusion
+  /// not modelled, 0: a hidden obstacle is never reported). Partly hidden robots are still
+  /// found by the rendered detectors sometimes.
+  double hidden_rate_factor = 1.0;
   /// Where the rendered detectors' detection rate falls off (docs/results-navigation.md).
   static constexpr double kRenderedCameraMinRangeM = 0.45;
   /// The rate at a distance (detection_rate_by_distance, else detection_rate).
@@ -41,7 +43,7 @@ struct OracleSchemeParameters {
   void visit(V& v) {
     v("detection_rate", detection_rate);
     v("detection_rate_by_distance", detection_rate_by_distance);
-    v("occlusion", occlusion);
+    v("hidden_rate_factor", hidden_rate_factor);
     v("false_positive_rate", false_positive_rate);
     v("distance_noise", distance_noise);
     v("bearing_noise_rad", bearing_noise_rad);
@@ -51,6 +53,10 @@ struct OracleSchemeParameters {
     v("min_range_m", min_range_m);
   }
 };
+
+/// Whether `o`'s bearing lies within the angular half-width (footprint radius seen from the
+/// robot) of an obstacle of `all` nearer than it: its centre is hidden from the camera.
+bool hiddenBehindNearer(const GroundTruthObstacle& o, const std::vector<GroundTruthObstacle>& all);
 
 /// Why a scheme's parameters cannot work (empty when they can).
 std::string oracleSchemeProblem(const OracleSchemeParameters& scheme);
