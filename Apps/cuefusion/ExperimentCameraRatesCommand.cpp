@@ -93,7 +93,10 @@ int runCameraRates(const std::vector<std::string>& argv) {
   CameraRateTally total(kEdges, {});
   runInOrder<CameraRateTally>(
       runs, jobs,
-      [&](int i) { return runOne(location, options, static_cast<std::uint64_t>(seed + i)); },
+      [&](int i) {
+        return runOne(location, options,
+                      static_cast<std::uint64_t>(seed) + static_cast<std::uint64_t>(i));
+      },
       [&](int i, CameraRateTally&& tally) {
         total.merge(tally);
         if (!args.has("json"))
