@@ -17,10 +17,27 @@ CameraRateTally::CameraRateTally(std::vector<double> bin_edges_m, CameraRateGate
   cells_.resize(2 * bins());
 }
 
+bool CameraRateTally::matches(const ImageObstacle& p, const GroundTruthObstacle& o) const {
+  const double gate_m = std::max(gates_.min_distance_gate_m, gates_.distance_gate * o.distance_m);
+  return std::abs(normalizeAngle(p.bearing_rad - o.bearing_rad)) < gates_.bearing_gate_rad &&
+         std::abs(p.distance_m - o.distance_m) < gate_m;
+}
+
 void CameraRateTally::add(const GroundTruth& truth, double head_yaw_rad,
                           const std::vector<ImageObstacle>& color,
                           const std::vector<ImageObstacle>& feature) {
   if (!truth.valid) return;
+  ++cycles_;
+  int scheme_index = 0;
+  for (const auto* percepts : {&color, &feature}) {
+    for (const ImageObstacle& p : *percepts) {
+      const bool matched =
+          std::any_of(truth.obstacles.begin(), truth.obstacles.end(),
+                      [&](const GroundTruthObstacle& o) { return o.is_robot && matches(p, o); });
+      if (!matched) ++unmatched_[static_cast<std::size_t>(scheme_index)];
+    }
+    ++scheme_index;
+  }
   for (const GroundTruthObstacle& o : truth.obstacles) {
     if (!o.is_robot) continue;
     if (std::abs(normalizeAngle(o.bearing_rad - head_yaw_rad)) > gates_.half_fov_rad) continue;
@@ -29,14 +46,11 @@ void CameraRateTally::add(const GroundTruth& truth, double head_yaw_rad,
     const auto bin = static_cast<std::size_t>(upper - edges_.begin() - 1);
     CameraRateCell& cell = cells_[2 * bin + (hiddenBehindNearer(o, truth.obstacles) ? 1 : 0)];
     ++cell.robots;
-    const double gate_m = std::max(gates_.min_distance_gate_m, gates_.distance_gate * o.distance_m);
     int scheme = 0;
     for (const auto* percepts : {&color, &feature}) {
       double best = -1.0;  // the matching percept's |relative error|, -1: none matched
       for (const ImageObstacle& p : *percepts) {
-        if (std::abs(normalizeAngle(p.bearing_rad - o.bearing_rad)) >= gates_.bearing_gate_rad)
-          continue;
-        if (std::abs(p.distance_m - o.distance_m) >= gate_m) continue;
+        if (!matches(p, o)) continue;
         const double error = std::abs(p.distance_m / o.distance_m - 1.0);
         if (best < 0.0 || error < best) best = error;
       }
@@ -58,6 +72,8 @@ void CameraRateTally::merge(const CameraRateTally& other) {
       cells_[i].relative_error_sum[s] += other.cells_[i].relative_error_sum[s];
     }
   }
+  cycles_ += other.cycles_;
+  for (std::size_t s = 0; s < 2; ++s) unmatched_[s] += other.unmatched_[s];
 }
 
 }  // namespace cuefusion::app

@@ -44,11 +44,19 @@ class CameraRateTally {
     return cells_[2 * bin + (hidden ? 1 : 0)];
   }
   [[nodiscard]] std::size_t bins() const { return edges_.size() - 1; }
+  /// Cycles with a valid truth.
+  [[nodiscard]] long cycles() const { return cycles_; }
+  /// Percepts of scheme `s` (0: VC, 1: VM) that matched no robot, in view or not: what
+  /// PerceptOracle's false_positive_rate (phantoms per cycle) imitates.
+  [[nodiscard]] long unmatchedPercepts(std::size_t s) const { return unmatched_[s]; }
 
  private:
+  [[nodiscard]] bool matches(const ImageObstacle& p, const GroundTruthObstacle& o) const;
   std::vector<double> edges_;
   CameraRateGates gates_;
   std::vector<CameraRateCell> cells_;
+  long cycles_ = 0;
+  std::array<long, 2> unmatched_{};
 };
 
 }  // namespace cuefusion::app

@@ -130,6 +130,9 @@ int runCameraRates(const std::vector<std::string>& argv) {
             ? std::round(1000.0 * std::min(1.0, hidden_found / hidden_expected)) / 1000.0
             : 1.0;
   }
+  nlohmann::json phantoms = nlohmann::json::object();
+  for (std::size_t s = 0; s < 2; ++s)
+    phantoms[kSchemes[s]] = rate(total.unmatchedPercepts(s), total.cycles());
   for (std::size_t b = 0; b < total.bins(); ++b) {
     nlohmann::json row{{"from_m", total.binEdges()[b]}, {"to_m", total.binEdges()[b + 1]}};
     for (const bool is_hidden : {false, true}) {
@@ -154,7 +157,9 @@ int runCameraRates(const std::vector<std::string>& argv) {
                                 {"runs", runs},
                                 {"bins", bins},
                                 {"detection_rate_by_distance", knots},
-                                {"hidden_rate_factor", hidden_factor}}
+                                {"hidden_rate_factor", hidden_factor},
+                                {"cycles", total.cycles()},
+                                {"unmatched_per_cycle", phantoms}}
                      .dump(2)
               << "\n";
     return 0;
@@ -181,6 +186,8 @@ int runCameraRates(const std::vector<std::string>& argv) {
                 err(0).c_str(), err(1).c_str(), h.robots, 100.0 * rate(h.detected[0], h.robots),
                 100.0 * rate(h.detected[1], h.robots));
   }
+  std::printf("percepts matching no robot, per cycle (%ld cycles): VC %.3f, VM %.3f\n",
+              total.cycles(), phantoms["color"].get<double>(), phantoms["feature"].get<double>());
   std::printf("PerceptOracle (bins with at least %d visible robot-frames):\n", min_robots);
   for (const char* scheme : kSchemes) {
     std::printf("  %s:\n    detection_rate_by_distance: %s\n    hidden_rate_factor: %s\n", scheme,

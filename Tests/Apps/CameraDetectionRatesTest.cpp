@@ -46,6 +46,9 @@ TEST(CameraDetectionRates, ARobotInViewIsFoundByAPerceptNearItInBearingAndDistan
   EXPECT_EQ(far.detected[1], 0);
   EXPECT_NEAR(far.relative_error_sum[0], 0.1, 1e-12);
   EXPECT_EQ(tally.cell(0, false).robots, 0);
+  EXPECT_EQ(tally.cycles(), 1);
+  EXPECT_EQ(tally.unmatchedPercepts(0), 0);
+  EXPECT_EQ(tally.unmatchedPercepts(1), 1);  // VM's percept matched no robot: a phantom
   // Turning the head to robot 2 brings it into view; a percept 0.2 rad off does not count.
   tally.add(truth, 1.0, {}, {perceptAt(0.7, 1.2)});
   EXPECT_EQ(tally.cell(0, false).robots, 1);
@@ -120,6 +123,8 @@ TEST(CameraDetectionRates, TheCommandPrintsRatesInRangeAndKnotsAscending) {
       }
     }
   EXPECT_GT(robot_frames, 0);
+  EXPECT_EQ(j["cycles"].get<long>(), 90);  // 3 s of 30 Hz cycles
+  EXPECT_GE(j["unmatched_per_cycle"]["feature"].get<double>(), 0.0);
   for (const char* scheme : {"color", "feature"}) {
     const auto& knots = j["detection_rate_by_distance"][scheme];
     ASSERT_FALSE(knots.empty()) << scheme;
