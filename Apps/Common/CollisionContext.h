@@ -13,7 +13,10 @@ namespace cuefusion::app {
 /// When a track is a robot's, and what is too near for the camera.
 struct CollisionContextOptions {
   double match_m = 0.35;  ///< a confirmed track this close to a robot's centre is its track
-  double blind_m = 0.45;  ///< the rendered camera's minimum range (PerceptOracle min_range_m)
+  /// The camera's near edge (ObstacleModel camera_min_range_m): nearer, the rendered detectors
+  /// find a robot less often (VC about half the frames, VM a third or fewer: experiment
+  /// camera-rates).
+  double blind_m = 0.45;
 };
 
 /// One robot as robot 0 saw it, as of the last cycle added.

@@ -66,7 +66,7 @@ int runCameraRates(const std::vector<std::string>& argv) {
       "rad of its bearing and 30 % (at least 0.2 m) of its distance. Prints the rates by\n"
       "distance, for robots whose centre a nearer robot hides and for the rest, and the\n"
       "PerceptOracle detection_rate_by_distance knots and hidden_rate_factor that\n"
-      "imitate them.");
+      "imitate them, and the percepts per cycle that match no robot.");
   args.standard()
       .option("scenario", "NAME|PATH", "scenario", "crossing-dense-rendered")
       .option("seed", "N", "first run's seed (runs use N, N+1, ...)", "101")

@@ -77,9 +77,9 @@ std::string describePartner(const PartnerContext& partner) {
   else
     std::snprintf(tracked, sizeof tracked, "last tracked %.1f s before", *partner.untracked_s);
   char text[160];
-  std::snprintf(text, sizeof text, ", %s at %+.0f deg, %s, nearer than the camera sees for %.1f s",
-                sideOf(partner), partner.bearing_rad * 180.0 / std::numbers::pi, tracked,
-                partner.too_near_s);
+  std::snprintf(text, sizeof text,
+                ", %s at %+.0f deg, %s, inside the camera's near edge for %.1f s", sideOf(partner),
+                partner.bearing_rad * 180.0 / std::numbers::pi, tracked, partner.too_near_s);
   return text;
 }
 

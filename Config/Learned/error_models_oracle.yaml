@@ -23,55 +23,55 @@ schemes:
         outliers: 4
   vc:
     distance:
-      degree: 3
-      coefficients: [0.1547097829, 0.06770132201, -0.1304719113, 0.120215793, -0.003754912787, -0.02379894354, 0.2249422072, 0.177273271, -0.1042043953, 0.1490112725]
-      offset: 0.01463466922
-      distance_range_m: [0.4348565825, 2.599370698]
-      bearing_range_rad: [-0.4935113855, 0.4568060905]
+      degree: 2
+      coefficients: [0.1879763544, 0.3173015955, -0.03880273819, 0.2333401536, -0.02545663106, 0.02581293199]
+      offset: 0.002805779214
+      distance_range_m: [0.334984443, 3.197754519]
+      bearing_range_rad: [-0.4706489699, 0.4568060905]
       min_error: 0.001
       fit:
-        train_rmse: 0.1150256813
-        validation_rmse: 0.1213877858
-        mean_abs_error: 0.156874221
-        samples: 189
-        outliers: 24
+        train_rmse: 0.1423615708
+        validation_rmse: 0.150183282
+        mean_abs_error: 0.1729496914
+        samples: 192
+        outliers: 21
     bearing:
       degree: 0
-      coefficients: [0.03696781205]
-      offset: -0.002107705231
-      distance_range_m: [0.3660221733, 2.599370698]
-      bearing_range_rad: [-0.4935113855, 0.4568060905]
+      coefficients: [0.0377436064]
+      offset: 0.0009345956438
+      distance_range_m: [0.334984443, 3.197754519]
+      bearing_range_rad: [-0.4706489699, 0.4568060905]
       min_error: 0.001
       fit:
-        train_rmse: 0.02986138857
-        validation_rmse: 0.03031843157
-        mean_abs_error: 0.03696781205
-        samples: 211
-        outliers: 2
+        train_rmse: 0.02999920575
+        validation_rmse: 0.0305742804
+        mean_abs_error: 0.0377436064
+        samples: 213
+        outliers: 0
   vm:
     distance:
-      degree: 3
-      coefficients: [0.1972735004, -0.008212324748, -0.08997103225, 0.08625738141, 0.01576089247, -0.07414016257, 0.3859440023, 0.2134381247, -0.01021413962, 0.07947092918]
-      offset: 0.02218655229
-      distance_range_m: [0.5228681929, 4.643129449]
-      bearing_range_rad: [-0.4672448037, 0.4542581969]
+      degree: 1
+      coefficients: [0.1897358781, 0.1611661881, 0.02415788017]
+      offset: 0.01277923396
+      distance_range_m: [0.4308077938, 4.568286943]
+      bearing_range_rad: [-0.4840178969, 0.4567163866]
       min_error: 0.001
       fit:
-        train_rmse: 0.1366271893
-        validation_rmse: 0.1413164827
-        mean_abs_error: 0.1845412791
-        samples: 354
-        outliers: 41
+        train_rmse: 0.1249422705
+        validation_rmse: 0.126270484
+        mean_abs_error: 0.1680863296
+        samples: 406
+        outliers: 14
     bearing:
       degree: 0
-      coefficients: [0.02233486246]
-      offset: 0.001131368112
-      distance_range_m: [0.4564100442, 4.643129449]
-      bearing_range_rad: [-0.4672448037, 0.4542581969]
+      coefficients: [0.02337575886]
+      offset: -0.001735322383
+      distance_range_m: [0.4308077938, 4.568286943]
+      bearing_range_rad: [-0.4840178969, 0.4567163866]
       min_error: 0.001
       fit:
-        train_rmse: 0.01586434302
-        validation_rmse: 0.01596495293
-        mean_abs_error: 0.02233486246
-        samples: 393
+        train_rmse: 0.0171596535
+        validation_rmse: 0.01720906017
+        mean_abs_error: 0.02337575886
+        samples: 418
         outliers: 2

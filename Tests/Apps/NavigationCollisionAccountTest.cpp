@@ -42,7 +42,7 @@ TEST(NavigationCollisionAccount, WalkingStraightEveryRobotContactIsUntracked) {
       continue;
     ++robot_lines;
     EXPECT_NE(line.find("never tracked"), std::string::npos) << line;
-    EXPECT_NE(line.find("nearer than the camera sees for"), std::string::npos) << line;
+    EXPECT_NE(line.find("inside the camera's near edge for"), std::string::npos) << line;
   }
   EXPECT_EQ(robot_lines, sides);
   std::filesystem::remove(err);
