@@ -182,6 +182,9 @@ TEST(PerceptOracle, DistanceKnotsThatCannotWorkStopTheStartNamingTheKey) {
   p.color.hidden_rate_factor = 1.0;
   p.sonar.detection_rate_by_distance = {{0.5, 0.5}};
   EXPECT_NE(startError(p).find("only the camera schemes"), std::string::npos);
+  p.sonar.detection_rate_by_distance.clear();
+  p.sonar.hidden_rate_factor = 0.5;  // the sonar's cones are not occluded in the oracle
+  EXPECT_NE(startError(p).find("only the camera schemes"), std::string::npos);
 }
 
 TEST(PerceptOracle, SameSeedAndCycleGiveTheSamePercepts) {

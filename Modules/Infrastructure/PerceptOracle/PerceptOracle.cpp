@@ -69,10 +69,10 @@ void PerceptOracle::start(const ModuleContext& context) {
     if (const std::string problem = oracleSchemeProblem(*scheme); !problem.empty())
       throw Error(std::string("PerceptOracle ") + name + "." + problem);
   }
-  if (!params.sonar.detection_rate_by_distance.empty())
+  if (!params.sonar.detection_rate_by_distance.empty() || params.sonar.hidden_rate_factor != 1.0)
     throw Error(
-        "PerceptOracle sonar.detection_rate_by_distance: only the camera schemes (color, "
-        "feature) have one");
+        "PerceptOracle sonar.detection_rate_by_distance / sonar.hidden_rate_factor: only the "
+        "camera schemes (color, feature) have them");
   robot_id_ = context.robot_id;
   for (std::uint64_t scheme = 0; scheme < rngs_.size(); ++scheme)
     rngs_[scheme] = schemeRng(params.seed, robot_id_, scheme);
