@@ -11,7 +11,7 @@ confirmed_updates: 5
 reacquire_after_s: 2.0  # seen again after this long: the velocity restarts at 0 (0.5 before session 18: velocities kept across the head's glances, docs/results-navigation.md)
 camera_half_fov_rad: 0.42  # horizontal, around the head yaw
 camera_range_m: 4.0
-camera_min_range_m: 0.45  # PerceptOracle, like the rendered camera, reports no robot nearer (its min_range_m)
+camera_min_range_m: 0.45  # nearer, PerceptOracle (the rendered rates, experiment camera-rates) finds robots less often (VC 50-60 %, VM 6-31 %): not missed there; 0.35 and 0.3 change nothing (session 20)
 camera_near_edge_sigmas: 2.0  # the camera misses a track only if 2 stds of it lie beyond its near edge: one tracked just beyond may be nearer (docs/results-navigation.md, Session 19)
 sonar_range_m: 1.2
 max_tracks: 16
