@@ -1,7 +1,7 @@
 #pragma once
 // Colour constancy for the colour map (von Kries's diagonal model): the learned table knows
 // the SPL colours under the lighting it was learned for, and a dimmer or tinted light moves
-// every colour out of its cells (a white NAO at gain 0.8 looks like the grey walls). The
+// every colour out of its cells (a white NAO at gain 0.8 falls in its background cells). The
 // field carpet is the one colour every on-field image shows in quantity, so its mean against
 // its known colour gives one factor per channel that maps the image back to that lighting.
 
