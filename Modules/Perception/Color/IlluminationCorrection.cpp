@@ -53,12 +53,15 @@ IlluminationEstimate estimateIllumination(const IlluminationCorrectionParameters
     estimate.field_seen = true;
     // The mean of the raw pixels the table calls field under this pass's factors.
     const cv::Scalar raw_mean = cv::mean(sampled, field);
+    const cv::Vec3d before = factors;
     for (int k = 0; k < 3; ++k) {
       if (raw_mean[k] <= 0.0) continue;  // a black channel: nothing to scale by
       factors[k] =
           std::clamp(parameters.reference_field_bgr[static_cast<std::size_t>(k)] / raw_mean[k],
                      1.0 / limit, limit);
     }
+    // The same factors relabel the same pixels: every further pass would repeat this one.
+    if (factors == before) break;
   }
   estimate.factors_bgr = factors;
   for (int k = 0; k < 3; ++k)
