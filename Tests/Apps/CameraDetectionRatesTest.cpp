@@ -12,19 +12,12 @@
 #include "Framework/Parameters.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
 #include "Tests/Support/RunCuefusion.h"
+#include "Tests/Support/TruthObstacles.h"
 
 namespace cuefusion::app {
 namespace {
 
-GroundTruthObstacle robotAt(int id, double distance_m, double bearing_rad) {
-  GroundTruthObstacle o;
-  o.id = id;
-  o.position_m = {distance_m * std::cos(bearing_rad), distance_m * std::sin(bearing_rad)};
-  o.distance_m = distance_m;
-  o.bearing_rad = bearing_rad;
-  o.radius_m = 0.15;
-  return o;
-}
+using test::truthRobotAt;
 
 ImageObstacle perceptAt(double distance_m, double bearing_rad) {
   ImageObstacle p;
@@ -37,7 +30,8 @@ TEST(CameraDetectionRates, ARobotInViewIsFoundByAPerceptNearItInBearingAndDistan
   CameraRateTally tally({0.5, 1.0, 2.0}, {});
   GroundTruth truth;
   truth.valid = true;
-  truth.obstacles = {robotAt(1, 1.5, 0.1), robotAt(2, 0.7, 1.0)};  // robot 2: outside the view
+  truth.obstacles = {truthRobotAt(1, 1.5, 0.1),
+                     truthRobotAt(2, 0.7, 1.0)};  // robot 2: outside the view
   // VC 10 % short and 0.05 rad off: found; VM 40 % short: not this robot.
   tally.add(truth, 0.0, {perceptAt(1.35, 0.15)}, {perceptAt(0.9, 0.1)});
   const CameraRateCell& far = tally.cell(1, false);
@@ -62,8 +56,8 @@ TEST(CameraDetectionRates, ARobotBehindANearerOneIsCountedAsHidden) {
   CameraRateTally tally({0.5, 1.5, 3.0}, {});
   GroundTruth truth;
   truth.valid = true;
-  truth.obstacles = {robotAt(1, 1.0, 0.0), robotAt(2, 2.0, 0.05)};
-  GroundTruthObstacle box = robotAt(3, 2.5, -0.3);
+  truth.obstacles = {truthRobotAt(1, 1.0, 0.0), truthRobotAt(2, 2.0, 0.05)};
+  GroundTruthObstacle box = truthRobotAt(3, 2.5, -0.3);
   box.is_robot = false;  // boxes are not robots to be found
   truth.obstacles.push_back(box);
   tally.add(truth, 0.0, {perceptAt(2.1, 0.05)}, {});
@@ -81,7 +75,7 @@ TEST(CameraDetectionRates, TalliesMergeBinByBinAndBinsMustAscend) {
   CameraRateTally b({0.5, 1.0, 2.0}, {});
   GroundTruth truth;
   truth.valid = true;
-  truth.obstacles = {robotAt(1, 1.5, 0.0)};
+  truth.obstacles = {truthRobotAt(1, 1.5, 0.0)};
   a.add(truth, 0.0, {perceptAt(1.5, 0.0)}, {});
   b.add(truth, 0.0, {}, {perceptAt(1.5, 0.0)});
   a.merge(b);

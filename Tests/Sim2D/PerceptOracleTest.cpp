@@ -8,20 +8,12 @@
 
 #include "Framework/Error.h"
 #include "Modules/Infrastructure/PerceptOracle/PerceptOracle.h"
+#include "Tests/Support/TruthObstacles.h"
 
 namespace cuefusion {
 namespace {
 
-GroundTruthObstacle robotAt(int id, double distance_m, double bearing_rad) {
-  GroundTruthObstacle o;
-  o.id = id;
-  o.is_robot = true;
-  o.position_m = {distance_m * std::cos(bearing_rad), distance_m * std::sin(bearing_rad)};
-  o.distance_m = distance_m;
-  o.bearing_rad = bearing_rad;
-  o.radius_m = 0.15;
-  return o;
-}
+using test::truthRobotAt;
 
 struct Oracle {
   GroundTruth truth;
@@ -49,7 +41,8 @@ PerceptOracleParameters exact() {
 
 TEST(PerceptOracle, ReportsVisibleRobotsExactlyWithoutNoise) {
   Oracle o(exact());
-  o.truth.obstacles = {robotAt(1, 1.5, 0.1), robotAt(2, 1.0, 1.2), robotAt(3, 3.0, -0.2)};
+  o.truth.obstacles = {truthRobotAt(1, 1.5, 0.1), truthRobotAt(2, 1.0, 1.2),
+                       truthRobotAt(3, 3.0, -0.2)};
   ColorObstaclePercept color;
   o.module.update(color);
   ASSERT_EQ(color.obstacles.size(), 1U);  // robot 2 is outside the FOV, robot 3 beyond 2 m
@@ -72,7 +65,7 @@ TEST(PerceptOracle, CameraSchemesMissRobotsNearerThanTheirMinimumRange) {
   EXPECT_DOUBLE_EQ(p.feature.min_range_m, 0.45);
   p.feature.min_range_m = 0.0;
   Oracle o(p);
-  o.truth.obstacles = {robotAt(1, 0.4, 0.1), robotAt(2, 0.5, -0.1)};
+  o.truth.obstacles = {truthRobotAt(1, 0.4, 0.1), truthRobotAt(2, 0.5, -0.1)};
   ColorObstaclePercept color;
   o.module.update(color);
   ASSERT_EQ(color.obstacles.size(), 1U);  // the robot 0.4 m away is too near
@@ -87,7 +80,7 @@ TEST(PerceptOracle, DetectionRateAndNoiseAreStatisticallyRight) {
   p.feature.detection_rate = 0.6;
   p.feature.distance_noise = 0.1;
   Oracle o(p);
-  o.truth.obstacles = {robotAt(1, 2.0, 0.0)};
+  o.truth.obstacles = {truthRobotAt(1, 2.0, 0.0)};
   int detections = 0;
   double sum = 0.0;
   double sum2 = 0.0;
@@ -119,7 +112,7 @@ TEST(PerceptOracle, DetectionRateFollowsItsDistanceKnots) {
   p.color.min_range_m = 0.0;
   p.color.detection_rate_by_distance = {{0.4, 0.2}, {0.8, 0.9}};
   Oracle o(p);
-  o.truth.obstacles = {robotAt(1, 0.4, 0.0), robotAt(2, 1.5, 0.2)};
+  o.truth.obstacles = {truthRobotAt(1, 0.4, 0.0), truthRobotAt(2, 1.5, 0.2)};
   int near = 0;
   int far = 0;
   for (int cycle = 0; cycle < 4000; ++cycle) {
@@ -134,8 +127,8 @@ TEST(PerceptOracle, DetectionRateFollowsItsDistanceKnots) {
 TEST(PerceptOracle, ARobotBehindANearerOneIsReportedAtTheHiddenRate) {
   // Robot 2 is behind robot 1 (1 m away, 0.15 m radius: 0.1506 rad of half-width); robot 3
   // is just beside that.
-  const std::vector<GroundTruthObstacle> scene = {robotAt(1, 1.0, 0.0), robotAt(2, 2.0, 0.1),
-                                                  robotAt(3, 2.0, -0.16)};
+  const std::vector<GroundTruthObstacle> scene = {
+      truthRobotAt(1, 1.0, 0.0), truthRobotAt(2, 2.0, 0.1), truthRobotAt(3, 2.0, -0.16)};
   EXPECT_FALSE(hiddenBehindNearer(scene[0], scene));
   EXPECT_TRUE(hiddenBehindNearer(scene[1], scene));
   EXPECT_FALSE(hiddenBehindNearer(scene[2], scene));
@@ -192,7 +185,7 @@ TEST(PerceptOracle, SameSeedAndCycleGiveTheSamePercepts) {
   Oracle a(p);
   Oracle b(p);
   for (auto* o : {&a, &b}) {
-    o->truth.obstacles = {robotAt(1, 1.2, 0.05), robotAt(2, 2.5, -0.2)};
+    o->truth.obstacles = {truthRobotAt(1, 1.2, 0.05), truthRobotAt(2, 2.5, -0.2)};
   }
   FeatureObstaclePercept pa;
   FeatureObstaclePercept pb;
@@ -205,7 +198,7 @@ TEST(PerceptOracle, SameSeedAndCycleGiveTheSamePercepts) {
 
 TEST(PerceptOracle, SonarSideAndSurfaceDistance) {
   Oracle o(exact());
-  o.truth.obstacles = {robotAt(1, 1.0, 0.6)};
+  o.truth.obstacles = {truthRobotAt(1, 1.0, 0.6)};
   SonarObstaclePercept left;
   o.module.update(left);
   ASSERT_TRUE(left.valid);
@@ -213,17 +206,17 @@ TEST(PerceptOracle, SonarSideAndSurfaceDistance) {
   EXPECT_DOUBLE_EQ(left.distance_m, 0.85);
   EXPECT_FALSE(left.distance_is_upper_bound);
   // Nearer than the blind zone: the reading is the zone's edge, only an upper bound.
-  o.truth.obstacles = {robotAt(1, 0.32, 0.0)};
+  o.truth.obstacles = {truthRobotAt(1, 0.32, 0.0)};
   SonarObstaclePercept touching;
   o.module.update(touching);
   ASSERT_TRUE(touching.valid);
   EXPECT_DOUBLE_EQ(touching.distance_m, PerceptOracleParameters{}.sonar_min_range_m);
   EXPECT_TRUE(touching.distance_is_upper_bound);
-  o.truth.obstacles = {robotAt(1, 1.0, 0.0)};
+  o.truth.obstacles = {truthRobotAt(1, 1.0, 0.0)};
   SonarObstaclePercept both;
   o.module.update(both);
   EXPECT_EQ(both.side, SonarObstaclePercept::Side::both);
-  o.truth.obstacles = {robotAt(1, 2.0, 0.0)};
+  o.truth.obstacles = {truthRobotAt(1, 2.0, 0.0)};
   SonarObstaclePercept none;
   o.module.update(none);
   EXPECT_FALSE(none.valid);
@@ -232,7 +225,7 @@ TEST(PerceptOracle, SonarSideAndSurfaceDistance) {
 TEST(PerceptOracle, InvalidTruthGivesAnUnprocessedPercept) {
   Oracle o(exact());
   o.truth.valid = false;
-  o.truth.obstacles = {robotAt(1, 1.0, 0.0)};
+  o.truth.obstacles = {truthRobotAt(1, 1.0, 0.0)};
   ColorObstaclePercept color;
   o.module.update(color);
   EXPECT_FALSE(color.image_processed);
