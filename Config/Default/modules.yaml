@@ -3,3 +3,6 @@
 boundary: [SonarData]
 providers:
   SonarObstaclePercept: SonarModel
+  # No pose source unless a scenario names one (Sim2D: RobotPoseOracle); without a valid pose
+  # SonarModel keeps every echo, those of the field's structure too.
+  RobotPose: off

@@ -20,6 +20,7 @@ struct SonarObstaclePercept {
   double left_axis_rad = 0.4363;  ///< the cones' axes (robot frame), as the SonarModel has them
   double right_axis_rad = -0.4363;
   int rejected_readings = 0;  ///< readings dropped this cycle (NaN, out of range, dropout)
+  int structure_echoes = 0;   ///< readings this cycle that the known field structure explains
 };
 
 CUEFUSION_REPRESENTATION(SonarObstaclePercept);

@@ -58,6 +58,9 @@ TEST(CheckConfig, EveryCommittedScenarioIsValid) {
   }
 }
 
+/// As Config/Default/modules.yaml: the sonar only (SonarModel's RobotPose input is off).
+constexpr const char* kDefaultModules = "boundary: [SonarData]\nproviders:\n  RobotPose: off\n";
+
 TEST(CheckConfig, CommittedConfigPassesOnTheCommandLine) {
   const auto [status, output] = runCli("check-config");
   EXPECT_EQ(status, 0) << output;
@@ -66,7 +69,7 @@ TEST(CheckConfig, CommittedConfigPassesOnTheCommandLine) {
 
 TEST(CheckConfig, UnknownParameterKeyFailsWithFileLineAndKey) {
   TempConfig config;
-  config.write("Default/modules.yaml", "boundary: [SonarData]\n");
+  config.write("Default/modules.yaml", kDefaultModules);
   config.write("Scenarios/broken/modules.yaml", "providers:\n  SonarObstaclePercept: SonarModel\n");
   const auto file =
       config.write("Scenarios/broken/SonarModel.yaml", "max_range_m: 1.5\nmax_rnage_m: 2\n");
@@ -82,7 +85,7 @@ TEST(CheckConfig, UnknownParameterKeyFailsWithFileLineAndKey) {
 
 TEST(CheckConfig, ParameterFileOfAModuleNotScheduledIsStillChecked) {
   TempConfig config;
-  config.write("Default/modules.yaml", "boundary: [SonarData]\n");
+  config.write("Default/modules.yaml", kDefaultModules);
   config.write("Scenarios/s/modules.yaml", "providers:\n  SonarObstaclePercept: off\n");
   config.write("Scenarios/s/SonarModel.yaml", "min_range_m: near\n");
   const auto check = app::checkScenario(config.root(), "s");
@@ -92,7 +95,7 @@ TEST(CheckConfig, ParameterFileOfAModuleNotScheduledIsStillChecked) {
 
 TEST(CheckConfig, WarnsWhenAScenarioFileDropsADefaultThatDiffersFromTheCode) {
   TempConfig config;
-  config.write("Default/modules.yaml", "boundary: [SonarData]\n");
+  config.write("Default/modules.yaml", kDefaultModules);
   config.write("Default/SonarModel.yaml", "max_range_m: 1.11\nmin_range_m: 0.2\n");
   config.write("Scenarios/s/modules.yaml", "providers:\n  SonarObstaclePercept: SonarModel\n");
   // Replaces Default's file whole: max_range_m falls back to the code's default, not 1.11.
@@ -148,7 +151,7 @@ TEST(CheckConfig, TheWalkersFieldStructureMustBeTheScenariosField) {
 
 TEST(CheckConfig, ParameterFileForAnUnknownModuleIsAnError) {
   TempConfig config;
-  config.write("Default/modules.yaml", "boundary: [SonarData]\n");
+  config.write("Default/modules.yaml", kDefaultModules);
   config.write("Scenarios/s/modules.yaml", "");
   config.write("Default/SonarModle.yaml", "min_range_m: 0.1\n");
   const auto check = app::checkScenario(config.root(), "s");

@@ -1,6 +1,7 @@
 // SonarModel: range gating, side and bearing, rejected readings counted.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "Modules/Sensing/SonarModel/SonarModel.h"
@@ -10,12 +11,14 @@ namespace {
 
 struct SonarFixture : ::testing::Test {
   SonarData data;
+  RobotPose pose;  // invalid: no structure is known to be near
   SonarModel model;
   SonarObstaclePercept run(double left_m, double right_m) {
     data.left_distance_m = left_m;
     data.right_distance_m = right_m;
     data.updated = true;
     model.sonar.bind(data);
+    model.pose.bind(pose);
     SonarObstaclePercept out;
     model.update(out);
     return out;
@@ -97,9 +100,65 @@ TEST_F(SonarFixture, NoNewMeasurementGivesNoObstacle) {
   data.left_distance_m = 0.5;
   data.updated = false;
   model.sonar.bind(data);
+  model.pose.bind(pose);
   SonarObstaclePercept out;
   model.update(out);
   EXPECT_FALSE(out.valid);
+}
+
+/// The robot 0.5 m from the +y barrier (y = 3.7), its left sensor's axis square to it.
+void faceTheBarrierWithTheLeftSensor(RobotPose& pose) {
+  pose.valid = true;
+  pose.deviation_m = 0.0;
+  pose.pose = {{0.0, 3.2}, M_PI / 2 - 0.4363};
+}
+
+TEST_F(SonarFixture, AnEchoOfTheKnownBarrierIsNoObstacleButTheConeStaysFreeUpToIt) {
+  faceTheBarrierWithTheLeftSensor(pose);
+  // The barrier in the left cone: 0.5 m from the centre, less the mount's 0.05 m (straight on).
+  const double wall_m = 0.5 - 0.05 * std::cos(0.4363);
+  auto p = run(wall_m + 0.01, 5.0);
+  EXPECT_FALSE(p.valid);
+  EXPECT_EQ(p.structure_echoes, 1);
+  EXPECT_EQ(p.rejected_readings, 0);  // not a bad reading
+  EXPECT_NEAR(p.left_free_m, wall_m + 0.01, 1e-12);
+  // A robot in front of the barrier echoes nearer than the barrier: an obstacle.
+  p = run(wall_m - 0.2, 5.0);
+  ASSERT_TRUE(p.valid);
+  EXPECT_EQ(p.side, SonarObstaclePercept::Side::left);
+  EXPECT_EQ(p.structure_echoes, 0);
+  // Both cones: the right cone reaches the barrier only at its edge (about 0.5 m away); its
+  // echo of a robot 0.3 m away stays while the left cone's barrier echo goes.
+  p = run(wall_m, 0.3);
+  ASSERT_TRUE(p.valid);
+  EXPECT_EQ(p.side, SonarObstaclePercept::Side::right);
+  EXPECT_DOUBLE_EQ(p.distance_m, 0.3);
+  EXPECT_EQ(p.structure_echoes, 1);
+  EXPECT_EQ(model.structureEchoesTotal(), 2);
+}
+
+TEST_F(SonarFixture, ThePoseUncertaintyWidensTheStructuresTolerance) {
+  faceTheBarrierWithTheLeftSensor(pose);
+  const double wall_m = 0.5 - 0.05 * std::cos(0.4363);
+  EXPECT_TRUE(run(wall_m - 0.15, 5.0).valid);  // beyond the 0.1 m tolerance
+  pose.deviation_m = 0.05;                     // + 2 x 0.05 m
+  EXPECT_FALSE(run(wall_m - 0.15, 5.0).valid);
+}
+
+TEST_F(SonarFixture, WithoutAPoseOrWithTheFilterOffEveryEchoCounts) {
+  faceTheBarrierWithTheLeftSensor(pose);
+  pose.valid = false;
+  auto p = run(0.47, 5.0);
+  EXPECT_TRUE(p.valid);
+  EXPECT_EQ(p.structure_echoes, 0);
+  pose.valid = true;
+  pose.pose.translation_m.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(run(0.47, 5.0).valid);
+  faceTheBarrierWithTheLeftSensor(pose);
+  SonarModelParameters off;
+  off.structure_echoes.enabled = false;
+  model.setParameters(off);
+  EXPECT_TRUE(run(0.47, 5.0).valid);
 }
 
 }  // namespace

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
+#include "Framework/Error.h"
+#include "Framework/Math/Pose2DMath.h"
 #include "Framework/ModuleRegistry.h"
 
 namespace cuefusion {
@@ -16,6 +20,42 @@ bool SonarModel::accept(double distance_m, int& rejected) const {
   return false;
 }
 
+void SonarModel::start(const ModuleContext& /*context*/) {
+  const StructureEchoParameters& e = params.structure_echoes;
+  const auto bad = [](const char* key, double value, const char* wanted) {
+    throw Error(std::string("SonarModel structure_echoes.") + key + ": " + std::to_string(value) +
+                " (" + wanted + ")");
+  };
+  if (e.rays_per_cone < 1) bad("rays_per_cone", e.rays_per_cone, "at least 1");
+  if (!(e.cone_half_width_rad >= 0.0 && e.cone_half_width_rad < 1.5708))
+    bad("cone_half_width_rad", e.cone_half_width_rad, "0 to pi / 2");
+  if (!(e.tolerance_m >= 0.0)) bad("tolerance_m", e.tolerance_m, "0 or more");
+  if (!(e.pose_deviations >= 0.0)) bad("pose_deviations", e.pose_deviations, "0 or more");
+  if (!std::isfinite(e.mount_forward_m)) bad("mount_forward_m", e.mount_forward_m, "finite");
+  const KnownFieldStructure& f = e.structure;
+  for (const auto& [key, value] : {std::pair{"structure.barrier_half_x_m", f.barrier_half_x_m},
+                                   std::pair{"structure.barrier_half_y_m", f.barrier_half_y_m},
+                                   std::pair{"structure.goal_line_half_x_m", f.goal_line_half_x_m},
+                                   std::pair{"structure.goal_half_width_m", f.goal_half_width_m},
+                                   std::pair{"structure.goal_depth_m", f.goal_depth_m},
+                                   std::pair{"structure.goal_post_radius_m", f.goal_post_radius_m}})
+    if (!(value >= 0.0 && std::isfinite(value))) bad(key, value, "0 (none) or more, finite");
+}
+
+bool SonarModel::structureEcho(double distance_m, double axis_rad) const {
+  const StructureEchoParameters& e = params.structure_echoes;
+  if (!e.enabled || !pose->valid || !pose->pose.translation_m.allFinite() ||
+      !std::isfinite(pose->pose.rotation_rad))
+    return false;
+  const Eigen::Vector2d origin = transformPoint(pose->pose, {e.mount_forward_m, 0.0});
+  const double deviation = std::isfinite(pose->deviation_m) ? pose->deviation_m : 0.0;
+  const double tolerance = e.tolerance_m + e.pose_deviations * deviation;
+  const double structure_m =
+      coneDistanceToStructure(e.structure, origin, pose->pose.rotation_rad + axis_rad,
+                              e.cone_half_width_rad, e.rays_per_cone, params.max_range_m);
+  return distance_m >= structure_m - tolerance;
+}
+
 double SonarModel::freeRange(double distance_m) const {
   // A reading is the first echo: the cone is empty up to it (but trusted only within range).
   if (!std::isfinite(distance_m) || distance_m < params.min_range_m) return 0.0;
@@ -25,8 +65,20 @@ double SonarModel::freeRange(double distance_m) const {
 void SonarModel::update(SonarObstaclePercept& out) {
   if (!sonar->updated) return;
   int rejected = 0;
-  const bool left = accept(sonar->left_distance_m, rejected);
-  const bool right = accept(sonar->right_distance_m, rejected);
+  bool left = accept(sonar->left_distance_m, rejected);
+  bool right = accept(sonar->right_distance_m, rejected);
+  // The cone is still empty up to a structure's echo (freeRange), but the echo is no obstacle.
+  int structure = 0;
+  if (left && structureEcho(sonar->left_distance_m, params.left_axis_rad)) {
+    left = false;
+    ++structure;
+  }
+  if (right && structureEcho(sonar->right_distance_m, params.right_axis_rad)) {
+    right = false;
+    ++structure;
+  }
+  out.structure_echoes = structure;
+  structure_echoes_total_ += structure;
   out.left_axis_rad = params.left_axis_rad;
   out.right_axis_rad = params.right_axis_rad;
   out.left_free_m = freeRange(sonar->left_distance_m);
