@@ -22,6 +22,7 @@ max_detour_rad: 2.6  # never aim further from the target than this
 safety_radius_m: 0.34  # centre distance below which the robot backs off
 moving_safety_radius_m: 0.45  # the same for what may be moving (velocity or its std not ~0): backing off before it is nearer than the camera sees (0.45 m) keeps it in view
 back_off_mps: 0.15  # 0: stop instead of backing off
+back_off_at_walk_limit: true  # back off as fast as the walk goes that way (forward 0.25 m/s): fewer collisions, docs/results-navigation.md, Session 21
 stagnation_window_s: 2.5  # progress is judged over this time
 stagnation_progress_m: 0.08  # less progress than this is stagnation
 escape_duration_s: 2.0

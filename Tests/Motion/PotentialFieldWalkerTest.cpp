@@ -322,6 +322,30 @@ TEST(PotentialFieldWalker, BacksOffInsideSafetyRadiusAndStopsWithoutBackOff) {
   EXPECT_EQ(w.omega_radps, 0.0);
 }
 
+TEST(PotentialFieldWalker, BacksOffAsFastAsTheWalkGoesInThatDirectionWhenAskedTo) {
+  Harness h;
+  h.target(3.0, 0.0);
+  h.obstacle(1, -0.25, 0.0);                // behind: the way out is forward
+  EXPECT_NEAR(h.run().vx_mps, 0.15, 1e-9);  // back_off_mps
+  PotentialFieldParameters p = h.walker.parameters();
+  p.back_off_at_walk_limit = true;
+  h.walker.setParameters(p);
+  WalkRequest w = h.run();
+  EXPECT_TRUE(h.walker.lastStep().safety_stop);
+  EXPECT_NEAR(w.vx_mps, p.max_forward_mps, 1e-9);
+  EXPECT_NEAR(w.vy_mps, 0.0, 1e-9);
+  h.tracked.obstacles[0].position_m = {0.25, 0.0};  // ahead: backwards is no faster
+  w = h.run();
+  EXPECT_NEAR(w.vx_mps, -p.max_backward_mps, 1e-9);
+  h.tracked.obstacles[0].position_m = {-0.18, -0.18};  // behind-right: forward-left, on the
+  w = h.run();                                         // walk ellipse
+  EXPECT_GT(w.vx_mps, 0.0);
+  EXPECT_GT(w.vy_mps, 0.0);
+  EXPECT_NEAR(
+      std::pow(w.vx_mps / p.max_forward_mps, 2) + std::pow(w.vy_mps / p.max_sideways_mps, 2), 1.0,
+      1e-9);
+}
+
 TEST(PotentialFieldWalker, BacksOffEarlierFromWhatMayMoveThanFromWhatStandsStill) {
   Harness h;
   h.target(3.0, 0.0);

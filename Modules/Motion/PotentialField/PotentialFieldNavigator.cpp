@@ -406,7 +406,11 @@ std::optional<NavigationStep> PotentialFieldNavigator::safetyBackOff(
   NavigationStep result;
   result.safety_stop = true;
   result.direction = away.normalized();
-  const Eigen::Vector2d v = result.direction * p.back_off_mps;
+  // As fast as the walk goes that way: a walker is outrun only faster than it walks.
+  const double speed = p.back_off_at_walk_limit && p.back_off_mps > 0.0
+                           ? 1.0 / walkEllipseNorm(result.direction, p)
+                           : p.back_off_mps;
+  const Eigen::Vector2d v = result.direction * speed;
   result.command = clipToWalkLimits({v.x(), v.y(), 0.0}, p);
   return result;
 }

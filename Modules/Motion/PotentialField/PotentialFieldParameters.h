@@ -44,6 +44,9 @@ struct PotentialFieldParameters {
   /// (docs/results-navigation.md).
   double moving_safety_radius_m = 0.45;
   double back_off_mps = 0.15;  ///< 0: stop instead of backing off
+  /// Back off as fast as the walk goes in that direction (forward 0.25 m/s, backward and
+  /// sideways 0.15) instead of at back_off_mps (0 still stops).
+  bool back_off_at_walk_limit = false;
   // Escape from local minima.
   double stagnation_window_s = 2.5;     ///< progress is judged over this time
   double stagnation_progress_m = 0.08;  ///< less progress than this is stagnation
@@ -120,6 +123,7 @@ struct PotentialFieldParameters {
     v("safety_radius_m", safety_radius_m);
     v("moving_safety_radius_m", moving_safety_radius_m);
     v("back_off_mps", back_off_mps);
+    v("back_off_at_walk_limit", back_off_at_walk_limit);
     v("stagnation_window_s", stagnation_window_s);
     v("stagnation_progress_m", stagnation_progress_m);
     v("escape_duration_s", escape_duration_s);
