@@ -20,7 +20,7 @@ edge_offset_rad: 0.12  # aim this far beyond a blocking cluster's edge
 release_clearance_m: 0.8  # forget a side when this far away (1.2 before session 9: fewer goals, docs/results-navigation.md)
 max_detour_rad: 2.6  # never aim further from the target than this
 safety_radius_m: 0.34  # centre distance below which the robot backs off
-moving_safety_radius_m: 0.45  # the same for what may be moving (velocity or its std not ~0): backing off before it is nearer than the camera sees (0.45 m) keeps it in view
+moving_safety_radius_m: 0.40  # the same for what may be moving (velocity or its std not ~0); 0.45 until session 21 (the old oracle's camera saw nothing nearer), 0.40 with the measured rates: fewer collisions, more goals (docs/results-navigation.md, Session 21)
 back_off_mps: 0.15  # 0: stop instead of backing off
 back_off_at_walk_limit: true  # back off as fast as the walk goes that way (forward 0.25 m/s): fewer collisions, docs/results-navigation.md, Session 21
 stagnation_window_s: 2.5  # progress is judged over this time
@@ -38,7 +38,7 @@ max_facing_offset_rad: 0.6  # body faces the walk direction at most this far fro
 predicted_repulsion: true  # a moving obstacle repels from its predicted closest approach, not its position
 velocity_filter: true  # walk velocity chosen among samples: near the field's, no predicted contact
 vo_horizon_s: 3.0  # contacts predicted later than this cost nothing
-vo_weight_s: 1.0  # penalty = weight * (1/time to contact - 1/horizon); distance in units of max_forward_mps
+vo_weight_s: 2.0  # penalty = weight * (1/time to contact - 1/horizon); distance in units of max_forward_mps; 1.0 until session 21 (2.0: fewer collisions, Session 21)
 vo_margin_m: 0.06  # contact: footprints nearer than this (+ the track's uncertainty)
 vo_directions: 24  # sampled directions, each at 1/3, 2/3 and all of the ellipse
 vo_urgent_s: 1.5  # contact predicted sooner: no turning, all of the ellipse for walking

@@ -45,7 +45,8 @@ TEST(NavigationPaired, AgainstItselfNoTrialDiffers) {
 }
 
 TEST(NavigationPaired, DiscordantTrialsAccountForTheDifferenceSeedBySeed) {
-  // A baseline whose fused policy has no colour scheme (a real behavioural change).
+  // A baseline whose fused policy has no camera (a real behavioural change: the colour scheme
+  // alone changes no outcome of these seeds since session 21).
   const auto copy = std::filesystem::temp_directory_path() /
                     ("cuefusion_paired_config_" + std::to_string(getpid()));
   std::filesystem::remove_all(copy);
@@ -54,10 +55,12 @@ TEST(NavigationPaired, DiscordantTrialsAccountForTheDifferenceSeedBySeed) {
   std::stringstream text;
   text << std::ifstream(file).rdbuf();
   std::string yaml = text.str();
-  const std::string key = "ColorObstaclePercept: PerceptOracle";
-  const auto at = yaml.find(key);
-  ASSERT_NE(at, std::string::npos);
-  yaml.replace(at, key.size(), "ColorObstaclePercept: off");
+  for (const std::string scheme : {"ColorObstaclePercept", "FeatureObstaclePercept"}) {
+    const std::string key = scheme + ": PerceptOracle";
+    const auto at = yaml.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    yaml.replace(at, key.size(), scheme + ": off");
+  }
   std::ofstream(file) << yaml;
 
   const auto policy = fused(kConfig, copy.string());
@@ -77,8 +80,8 @@ TEST(NavigationPaired, DiscordantTrialsAccountForTheDifferenceSeedBySeed) {
   const int only_baseline = paired["only_baseline_collides"].get<int>();
   const int only_this = paired["only_this_collides"].get<int>();
   const int discordant = only_baseline + only_this;
-  // On these seeds the colour scheme changes at least one trial's outcome (a goal reached or
-  // not), so a baseline run with the wrong config would show here.
+  // On these seeds the camera changes at least one trial's outcome (a collision or a goal),
+  // so a baseline run with the wrong config would show here.
   EXPECT_GT(discordant + goal_only_baseline + goal_only_this, 0);
   const double z = discordant > 0 ? (only_baseline - only_this) / std::sqrt(discordant) : 0.0;
   EXPECT_NEAR(paired["z"].get<double>(), z, 1e-12);
