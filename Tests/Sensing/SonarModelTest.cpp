@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
+#include "Framework/Error.h"
 #include "Modules/Sensing/SonarModel/SonarModel.h"
 
 namespace cuefusion {
@@ -159,6 +161,30 @@ TEST_F(SonarFixture, WithoutAPoseOrWithTheFilterOffEveryEchoCounts) {
   off.structure_echoes.enabled = false;
   model.setParameters(off);
   EXPECT_TRUE(run(0.47, 5.0).valid);
+}
+
+TEST_F(SonarFixture, BadStructureParametersAreNamedAtStart) {
+  const ModuleContext context;
+  EXPECT_NO_THROW(model.start(context));
+  const auto expect_named = [&](SonarModelParameters bad, const std::string& key) {
+    model.setParameters(bad);
+    try {
+      model.start(context);
+      ADD_FAILURE() << key << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("structure_echoes." + key), std::string::npos)
+          << e.what();
+    }
+  };
+  SonarModelParameters bad;
+  bad.structure_echoes.rays_per_cone = 0;
+  expect_named(bad, "rays_per_cone");
+  bad = {};
+  bad.structure_echoes.tolerance_m = -0.1;
+  expect_named(bad, "tolerance_m");
+  bad = {};
+  bad.structure_echoes.structure.goal_depth_m = std::numeric_limits<double>::quiet_NaN();
+  expect_named(bad, "structure.goal_depth_m");
 }
 
 }  // namespace
