@@ -109,6 +109,9 @@ TEST_F(SonarFixture, NoNewMeasurementGivesNoObstacle) {
 }
 
 /// The robot 0.5 m from the +y barrier (y = 3.7), its left sensor's axis square to it.
+/// The barrier along that sensor's axis: 0.5 m from the centre, less the mount's 0.05 m.
+const double kBarrierFromLeftSensorM = 0.5 - 0.05 * std::cos(0.4363);
+
 void faceTheBarrierWithTheLeftSensor(RobotPose& pose) {
   pose.valid = true;
   pose.deviation_m = 0.0;
@@ -117,8 +120,7 @@ void faceTheBarrierWithTheLeftSensor(RobotPose& pose) {
 
 TEST_F(SonarFixture, AnEchoOfTheKnownBarrierIsNoObstacleButTheConeStaysFreeUpToIt) {
   faceTheBarrierWithTheLeftSensor(pose);
-  // The barrier in the left cone: 0.5 m from the centre, less the mount's 0.05 m (straight on).
-  const double wall_m = 0.5 - 0.05 * std::cos(0.4363);
+  const double wall_m = kBarrierFromLeftSensorM;
   auto p = run(wall_m + 0.01, 5.0);
   EXPECT_FALSE(p.valid);
   EXPECT_EQ(p.structure_echoes, 1);
@@ -141,7 +143,7 @@ TEST_F(SonarFixture, AnEchoOfTheKnownBarrierIsNoObstacleButTheConeStaysFreeUpToI
 
 TEST_F(SonarFixture, ThePoseUncertaintyWidensTheStructuresTolerance) {
   faceTheBarrierWithTheLeftSensor(pose);
-  const double wall_m = 0.5 - 0.05 * std::cos(0.4363);
+  const double wall_m = kBarrierFromLeftSensorM;
   EXPECT_TRUE(run(wall_m - 0.15, 5.0).valid);  // beyond the 0.1 m tolerance
   pose.deviation_m = 0.05;                     // + 2 x 0.05 m
   EXPECT_FALSE(run(wall_m - 0.15, 5.0).valid);
