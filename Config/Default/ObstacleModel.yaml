@@ -37,7 +37,9 @@ sonar_free_cone_margin_rad: 0.1  # the body must reach this far into a cone
 sonar_contradiction_sigmas: 2.0
 sonar_contradiction_margin_m: 0.1
 obstacle_radius_m: 0.12
-merge_distance_m: 0.3  # tracks nearer than this are one obstacle (robots cannot overlap)
+merge_distance_m: 0.3  # tracks nearer than this are one obstacle (robots cannot overlap) ...
+merge_gate: 9.21  # ... if also their difference is within chi^2 (2 dof, 99 %) of their covariances: two robots touching stay two (0: distance alone, before session 22; docs/results-navigation.md)
+merge_extent_std_m: 0.04  # ... with this std of where on a body a detection falls added to both, and each track's expected radial error (Table 5's fused accuracy: 95.4 %; the covariances alone 92.6 %)
 occlusion_bearing_margin_rad: 0.05  # camera-only tracks hidden behind a nearer track are merged into it
 temporal_cues: true
 temporal_history_s: 3.0

@@ -286,6 +286,30 @@ TEST(ObstacleModel, RobotsSideBySideStayTwoTracks) {
   EXPECT_EQ(h.model.mergedTotal(), 0);
 }
 
+TEST(ObstacleModel, TwoRobotsTouchingStayTwoTracksUnderTheMergeGate) {
+  // Two robots side by side at 0.8 m, centres 0.27 m apart (nearer than merge_distance_m: they
+  // touch), each measured by VM and VC with PerceptOracle's noise. Their tracks are sharp
+  // across the bearing, so the difference is far outside their covariances: two obstacles.
+  const auto touching = [](double merge_gate) {
+    Harness h;
+    h.model.setErrorModels(oracleNoiseModels(0.8));
+    ObstacleModelParameters p = h.model.parameters();
+    p.merge_gate = merge_gate;
+    h.model.setParameters(p);
+    OracleNoise noise(7);
+    const double half_angle = std::asin(0.135 / 0.8);
+    for (int i = 0; i < 30; ++i) {
+      noise.see(h, 0.8 * Eigen::Vector2d(std::cos(half_angle), std::sin(half_angle)));
+      noise.see(h, 0.8 * Eigen::Vector2d(std::cos(half_angle), -std::sin(half_angle)));
+      h.cycle();
+    }
+    return h.out.obstacles.size();
+  };
+  EXPECT_EQ(touching(9.21), 2U);
+  // Distance alone (the gate off) takes them for one robot seen twice.
+  EXPECT_EQ(touching(0.0), 1U);
+}
+
 TEST(ObstacleModel, StaleTracksAreRemoved) {
   Harness h;
   for (int i = 0; i < 5; ++i) {

@@ -331,6 +331,24 @@ void ObstacleModel::bootstrapVelocity(Track& track) {
   track.last_bootstrap_s = frame->time_s;
 }
 
+double ObstacleModel::mergeMahalanobisSquared(const Track& a, const Track& b) const {
+  // A scheme's distance error persists over a track's life (a biased size in the image), so
+  // the filter's covariance understates how far two tracks of one robot may lie apart along
+  // their bearings: each adds its last measurement's expected radial error.
+  // Detections of one robot also differ by where on its body they fall (merge_extent_std_m).
+  const double extent = params.merge_extent_std_m * params.merge_extent_std_m;
+  const auto covariance = [extent](const Track& t) {
+    const Eigen::Vector2d p = t.filter.position();
+    const Eigen::Vector2d u =
+        p.norm() > 1e-9 ? Eigen::Vector2d(p.normalized()) : Eigen::Vector2d::UnitX();
+    return Eigen::Matrix2d(t.filter.positionCovariance() +
+                           t.distance_std_m * t.distance_std_m * u * u.transpose() +
+                           extent * Eigen::Matrix2d::Identity());
+  };
+  const Eigen::Vector2d difference = a.filter.position() - b.filter.position();
+  return difference.dot((covariance(a) + covariance(b)).ldlt().solve(difference));
+}
+
 int ObstacleModel::mergeTracks() {
   // Established tracks absorb the others: more updates first, then the older (lower id).
   std::vector<std::size_t> order(tracks_.size());
@@ -349,7 +367,10 @@ int ObstacleModel::mergeTracks() {
       if (gone[other]) continue;
       const Eigen::Vector2d a = tracks_[keep].filter.position();
       const Eigen::Vector2d b = tracks_[other].filter.position();
-      const bool duplicate = (a - b).norm() < params.merge_distance_m;
+      const bool duplicate =
+          (a - b).norm() < params.merge_distance_m &&
+          (params.merge_gate <= 0.0 ||
+           mergeMahalanobisSquared(tracks_[keep], tracks_[other]) <= params.merge_gate);
       // Occlusion: the farther of the two, if only cameras saw it, is hidden by the nearer --
       // when the nearer is a confirmed obstacle whose bearing is known (not a sonar cone: a
       // one-off false detection or a cone axis must not swallow a real track).

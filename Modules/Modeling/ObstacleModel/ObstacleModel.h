@@ -92,6 +92,12 @@ struct ObstacleModelParameters {
   double obstacle_radius_m = 0.12;  ///< a robot's surface is this much nearer than its centre
   /// Two tracks nearer than this are one obstacle (robots cannot overlap): merged.
   double merge_distance_m = 0.3;
+  /// ... and only if their difference is this likely under their summed covariances (chi^2,
+  /// 2 dof; 0: distance alone). Two robots touching are two sharply tracked obstacles about
+  /// merge_distance_m apart, not one obstacle seen twice.
+  double merge_gate = 9.21;
+  /// Std of where on a robot's body two of its detections fall, added to both covariances.
+  double merge_extent_std_m = 0.04;
   /// A camera-only track behind a nearer track, within the nearer one's angular half-width
   /// (obstacle_radius_m at its distance) plus this, is hidden from the camera by it: its
   /// measurements were the nearer obstacle's with a wrong distance. Merged into it.
@@ -167,6 +173,8 @@ struct ObstacleModelParameters {
     v("sonar_contradiction_margin_m", sonar_contradiction_margin_m);
     v("obstacle_radius_m", obstacle_radius_m);
     v("merge_distance_m", merge_distance_m);
+    v("merge_gate", merge_gate);
+    v("merge_extent_std_m", merge_extent_std_m);
     v("occlusion_bearing_margin_rad", occlusion_bearing_margin_rad);
     v("temporal_cues", temporal_cues);
     v("temporal_history_s", temporal_history_s);
@@ -267,6 +275,8 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   double applyTemporalCue(Track& track, FusedMeasurement& m, double radial_std);
   void bootstrapVelocity(Track& track);
   /// Merges duplicate and occluded tracks into the track they belong to; returns how many.
+  /// Squared Mahalanobis distance between two tracks for the merge gate.
+  [[nodiscard]] double mergeMahalanobisSquared(const Track& a, const Track& b) const;
   int mergeTracks();
   /// Whether a sensor should have seen this track now: inside the view of a camera that
   /// processed an image this cycle (with camera_near_edge_sigmas of its range beyond the near
