@@ -19,6 +19,7 @@ struct SonarObstaclePercept {
   double right_free_m = 0.0;
   double left_axis_rad = 0.4363;  ///< the cones' axes (robot frame), as the SonarModel has them
   double right_axis_rad = -0.4363;
+  double cone_half_width_rad = 0.5236;  ///< each cone hears within its axis +- this
   int rejected_readings = 0;  ///< readings dropped this cycle (NaN, out of range, dropout)
   int structure_echoes = 0;   ///< readings this cycle that the known field structure explains
 };

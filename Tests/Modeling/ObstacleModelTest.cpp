@@ -195,6 +195,24 @@ TEST(ObstacleModel, CameraMeasurementInSonarFreeSpaceIsDroppedAndCounted) {
   EXPECT_EQ(dropout.second, 0);
 }
 
+TEST(ObstacleModel, TheSonarConesAreAsWideAsThePerceptSays) {
+  // Both cones read empty to 1.5 m. A VC robot at 0.8 m straight ahead lies 0.44 rad from each
+  // axis: inside cones of +-30 deg (contradicted, dropped), outside cones of +-11 deg (kept).
+  auto run = [](double cone_half_width_rad) {
+    Harness h;
+    for (int i = 0; i < 5; ++i) {
+      h.sonar.left_free_m = 1.5;
+      h.sonar.right_free_m = 1.5;
+      h.sonar.cone_half_width_rad = cone_half_width_rad;
+      h.color.obstacles.push_back(Harness::seen(0.8, 0.0));
+      h.cycle();
+    }
+    return h.model.contradictedTotal();
+  };
+  EXPECT_EQ(run(0.5236), 5);
+  EXPECT_EQ(run(0.2), 0);
+}
+
 TEST(ObstacleModel, CameraMeasurementBehindTheSonarEchoIsKept) {
   // The left sonar's first echo is at 0.9 m: a VC robot at 1.0 m (its surface at the echo)
   // agrees, it is not contradicted; one at 0.3 m in front of the echo is.

@@ -35,6 +35,17 @@ TEST_F(SonarFixture, LeftOnly) {
   EXPECT_GT(p.bearing_rad, 0.0);
 }
 
+TEST_F(SonarFixture, ThePerceptCarriesTheConesGeometry) {
+  SonarModelParameters p = model.parameters();
+  p.cone_half_width_rad = 0.4;
+  p.left_axis_rad = 0.5;
+  model.setParameters(p);
+  const auto out = run(0.8, 2.5);
+  EXPECT_DOUBLE_EQ(out.cone_half_width_rad, 0.4);
+  EXPECT_DOUBLE_EQ(out.left_axis_rad, 0.5);
+  EXPECT_DOUBLE_EQ(out.right_axis_rad, -0.4363);
+}
+
 TEST_F(SonarFixture, RightNearerThanLeft) {
   const auto p = run(1.2, 0.6);
   EXPECT_EQ(p.side, SonarObstaclePercept::Side::right);
@@ -187,6 +198,16 @@ TEST_F(SonarFixture, BadStructureParametersAreNamedAtStart) {
   bad = {};
   bad.structure_echoes.structure.goal_depth_m = std::numeric_limits<double>::quiet_NaN();
   expect_named(bad, "structure.goal_depth_m");
+  bad = {};
+  bad.cone_half_width_rad = 2.0;
+  model.setParameters(bad);
+  try {
+    model.start(context);
+    ADD_FAILURE() << "cone_half_width_rad 2 accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("SonarModel cone_half_width_rad: 2"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -26,8 +26,6 @@ association_max_jump_m: 0.3  # also: at most this + the gate x measurement std +
 abs_error_to_std: 1.2533
 robot_velocity_inflation_s: 0.1
 obstacle_velocity_inflation_s: 0.1
-sonar_cone_half_width_rad: 0.5236
-sonar_both_half_width_rad: 0.9599
 sonar_range_update: true  # a sonar echo no camera grouped with updates a track's range only (EKF)
 sonar_range_gate: 6.63  # chi^2 (1 dof, 99 %) of the echo's range against the track
 max_distance_m: 8.0

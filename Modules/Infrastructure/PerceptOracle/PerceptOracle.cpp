@@ -162,6 +162,9 @@ void PerceptOracle::update(SonarObstaclePercept& out) {
         params.sonar_min_range_m + fp_range * (scheme.max_range_m - params.sonar_min_range_m);
     (fp_side < 0.5 ? left : right) = std::min(fp_side < 0.5 ? left : right, d);
   }
+  out.left_axis_rad = params.sonar_left_axis_rad;
+  out.right_axis_rad = params.sonar_right_axis_rad;
+  out.cone_half_width_rad = half_cone;
   if (!std::isfinite(left) && !std::isfinite(right)) return;
   out.valid = true;
   using Side = SonarObstaclePercept::Side;

@@ -68,7 +68,7 @@ bool ObstacleModel::contradictedBySonar(const SchemeMeasurement& m) const {
   const double nearest_surface_m =
       m.distance_m - params.obstacle_radius_m + params.sonar_contradiction_sigmas * std;
   // The obstacle's body must reach this far into the cone for the sonar to surely see it.
-  const double inside = params.sonar_cone_half_width_rad + angularHalfWidth(m.distance_m) -
+  const double inside = sonar->cone_half_width_rad + angularHalfWidth(m.distance_m) -
                         params.sonar_free_cone_margin_rad;
   auto contradicts = [&](double axis_rad, double free_m) {
     const double trusted = std::min(free_m, params.sonar_free_trust_m);
@@ -82,9 +82,11 @@ bool ObstacleModel::contradictedBySonar(const SchemeMeasurement& m) const {
 void ObstacleModel::collectMeasurements(int& dropped, int& contradicted) {
   measurements_.clear();
   if (sonar->valid) {
-    const double half = sonar->side == SonarObstaclePercept::Side::both
-                            ? params.sonar_both_half_width_rad
-                            : params.sonar_cone_half_width_rad;
+    // Both cones heard it: it lies in their union, symmetric about the bearing between them.
+    const double half =
+        sonar->side == SonarObstaclePercept::Side::both
+            ? 0.5 * (sonar->left_axis_rad - sonar->right_axis_rad) + sonar->cone_half_width_rad
+            : sonar->cone_half_width_rad;
     addMeasurement(Scheme::us, sonar->distance_m, sonar->bearing_rad, false, half, dropped,
                    sonar->distance_is_upper_bound);
   }
@@ -204,7 +206,7 @@ bool ObstacleModel::observable(const Eigen::Vector2d& position_m,
   // nothing, so a track there is not missed by it.
   auto in_cone = [&](double axis_rad, double free_m) {
     return free_m > 0.0 &&
-           std::abs(normalizeAngle(bearing - axis_rad)) <= params.sonar_cone_half_width_rad &&
+           std::abs(normalizeAngle(bearing - axis_rad)) <= sonar->cone_half_width_rad &&
            distance - params.obstacle_radius_m <= free_m + params.sonar_contradiction_margin_m;
   };
   const bool by_sonar =
@@ -224,8 +226,8 @@ void ObstacleModel::observeDirections() {
   // A dropout (free 0) is a cone that saw nothing, so it did not look either.
   auto cone = [&](double axis_rad, double free_m) {
     if (free_m > 0.0)
-      directions_->observe(heading, axis_rad - params.sonar_cone_half_width_rad,
-                           axis_rad + params.sonar_cone_half_width_rad, now);
+      directions_->observe(heading, axis_rad - sonar->cone_half_width_rad,
+                           axis_rad + sonar->cone_half_width_rad, now);
   };
   cone(sonar->left_axis_rad, sonar->left_free_m);
   cone(sonar->right_axis_rad, sonar->right_free_m);

@@ -62,8 +62,6 @@ struct ObstacleModelParameters {
   double abs_error_to_std = 1.2533;            ///< std of a Gaussian / its mean absolute value
   double robot_velocity_inflation_s = 0.1;     ///< axes widen by robot speed * this
   double obstacle_velocity_inflation_s = 0.1;  ///< ... and by obstacle speed * this
-  double sonar_cone_half_width_rad = 0.5236;   ///< one sensor's cone (60 deg)
-  double sonar_both_half_width_rad = 0.9599;   ///< both sensors: the union of the cones
   /// A sonar echo no camera measurement grouped with updates a track's range only (extended
   /// Kalman update): its bearing is just somewhere in the cone. Its track must lie in the cone
   /// and its range pass sonar_range_gate (chi^2, 1 dof); false: a position at the cone's axis.
@@ -159,8 +157,6 @@ struct ObstacleModelParameters {
     v("abs_error_to_std", abs_error_to_std);
     v("robot_velocity_inflation_s", robot_velocity_inflation_s);
     v("obstacle_velocity_inflation_s", obstacle_velocity_inflation_s);
-    v("sonar_cone_half_width_rad", sonar_cone_half_width_rad);
-    v("sonar_both_half_width_rad", sonar_both_half_width_rad);
     v("sonar_range_update", sonar_range_update);
     v("sonar_range_gate", sonar_range_gate);
     v("max_distance_m", max_distance_m);

@@ -21,14 +21,15 @@ bool SonarModel::accept(double distance_m, int& rejected) const {
 }
 
 void SonarModel::start(const ModuleContext& /*context*/) {
+  if (!(params.cone_half_width_rad >= 0.0 && params.cone_half_width_rad < 1.5708))
+    throw Error("SonarModel cone_half_width_rad: " + std::to_string(params.cone_half_width_rad) +
+                " (0 to pi / 2)");
   const StructureEchoParameters& e = params.structure_echoes;
   const auto bad = [](const char* key, double value, const char* wanted) {
     throw Error(std::string("SonarModel structure_echoes.") + key + ": " + std::to_string(value) +
                 " (" + wanted + ")");
   };
   if (e.rays_per_cone < 1) bad("rays_per_cone", e.rays_per_cone, "at least 1");
-  if (!(e.cone_half_width_rad >= 0.0 && e.cone_half_width_rad < 1.5708))
-    bad("cone_half_width_rad", e.cone_half_width_rad, "0 to pi / 2");
   if (!(e.tolerance_m >= 0.0)) bad("tolerance_m", e.tolerance_m, "0 or more");
   if (!(e.pose_deviations >= 0.0)) bad("pose_deviations", e.pose_deviations, "0 or more");
   if (!std::isfinite(e.mount_forward_m)) bad("mount_forward_m", e.mount_forward_m, "finite");
@@ -52,7 +53,7 @@ bool SonarModel::structureEcho(double distance_m, double axis_rad) const {
   const double tolerance = e.tolerance_m + e.pose_deviations * deviation;
   const double structure_m =
       coneDistanceToStructure(e.structure, origin, pose->pose.rotation_rad + axis_rad,
-                              e.cone_half_width_rad, e.rays_per_cone, params.max_range_m);
+                              params.cone_half_width_rad, e.rays_per_cone, params.max_range_m);
   return distance_m >= structure_m - tolerance;
 }
 
@@ -81,6 +82,7 @@ void SonarModel::update(SonarObstaclePercept& out) {
   structure_echoes_total_ += structure;
   out.left_axis_rad = params.left_axis_rad;
   out.right_axis_rad = params.right_axis_rad;
+  out.cone_half_width_rad = params.cone_half_width_rad;
   out.left_free_m = freeRange(sonar->left_distance_m);
   out.right_free_m = freeRange(sonar->right_distance_m);
   out.rejected_readings = rejected;

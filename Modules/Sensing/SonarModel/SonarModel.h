@@ -11,9 +11,8 @@ namespace cuefusion {
 struct StructureEchoParameters {
   bool enabled = true;
   KnownFieldStructure structure;
-  double mount_forward_m = 0.05;        ///< the sensors sit this far in front of the centre
-  double cone_half_width_rad = 0.5236;  ///< each sensor hears within +-30 deg of its axis
-  int rays_per_cone = 31;               ///< the cone is searched for structure every 2 deg
+  double mount_forward_m = 0.05;  ///< the sensors sit this far in front of the centre
+  int rays_per_cone = 31;         ///< the cone is searched for structure every 2 deg
   /// An echo no nearer than the structure in its cone minus this (sonar noise and the
   /// structure's extent) plus pose_deviations x RobotPose.deviation_m is the structure.
   double tolerance_m = 0.1;
@@ -23,7 +22,6 @@ struct StructureEchoParameters {
     v("enabled", enabled);
     v("structure", structure);
     v("mount_forward_m", mount_forward_m);
-    v("cone_half_width_rad", cone_half_width_rad);
     v("rays_per_cone", rays_per_cone);
     v("tolerance_m", tolerance_m);
     v("pose_deviations", pose_deviations);
@@ -36,7 +34,8 @@ struct SonarModelParameters {
   double max_range_m = 1.5;       ///< the paper trusts sonar up to 150 cm
   double left_axis_rad = 0.4363;  ///< 25 deg left of forward
   double right_axis_rad = -0.4363;
-  double both_tolerance_m = 0.15;  ///< left and right within this: one obstacle ahead
+  double cone_half_width_rad = 0.5236;  ///< each sensor hears within +-30 deg of its axis
+  double both_tolerance_m = 0.15;       ///< left and right within this: one obstacle ahead
   /// A reading within this of min_range_m is the blind zone's edge (nearer echoes read as the
   /// minimum): the distance is only an upper bound.
   double blind_edge_tolerance_m = 0.005;
@@ -49,6 +48,7 @@ struct SonarModelParameters {
     v("max_range_m", max_range_m);
     v("left_axis_rad", left_axis_rad);
     v("right_axis_rad", right_axis_rad);
+    v("cone_half_width_rad", cone_half_width_rad);
     v("both_tolerance_m", both_tolerance_m);
     v("blind_edge_tolerance_m", blind_edge_tolerance_m);
     v("structure_echoes", structure_echoes);
