@@ -90,8 +90,9 @@ struct ObstacleModelParameters {
   double obstacle_radius_m = 0.12;  ///< a robot's surface is this much nearer than its centre
   /// Two tracks nearer than this are one obstacle (robots cannot overlap): merged.
   double merge_distance_m = 0.3;
-  /// ... and only if their difference is this likely under their summed covariances (chi^2,
-  /// 2 dof; 0: distance alone). Two robots touching are two sharply tracked obstacles about
+  /// ... and only if their difference is this likely (chi^2, 2 dof; 0: distance alone) under
+  /// both filters' covariances plus each track's last expected radial error and
+  /// merge_extent_std_m. Two robots touching are two sharply tracked obstacles about
   /// merge_distance_m apart, not one obstacle seen twice.
   double merge_gate = 9.21;
   /// Std of where on a robot's body two of its detections fall, added to both covariances.
@@ -270,9 +271,10 @@ class ObstacleModel : public Module<ObstacleModelParameters> {
   /// Replaces the distance by Eq. 4's when that is more certain; returns the radial std used.
   double applyTemporalCue(Track& track, FusedMeasurement& m, double radial_std);
   void bootstrapVelocity(Track& track);
-  /// Merges duplicate and occluded tracks into the track they belong to; returns how many.
-  /// Squared Mahalanobis distance between two tracks for the merge gate.
+  /// Squared Mahalanobis distance between two tracks for the merge gate (filter covariances,
+  /// last expected radial errors and merge_extent_std_m).
   [[nodiscard]] double mergeMahalanobisSquared(const Track& a, const Track& b) const;
+  /// Merges duplicate and occluded tracks into the track they belong to; returns how many.
   int mergeTracks();
   /// Whether a sensor should have seen this track now: inside the view of a camera that
   /// processed an image this cycle (with camera_near_edge_sigmas of its range beyond the near
