@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <string>
 
 #include "Framework/Math/Pose2DMath.h"
 #include "Modules/Modeling/ObstacleModel/ObstacleModel.h"
@@ -326,6 +328,28 @@ TEST(ObstacleModel, TwoRobotsTouchingStayTwoTracksUnderTheMergeGate) {
   EXPECT_EQ(touching(9.21), 2U);
   // Distance alone (the gate off) takes them for one robot seen twice.
   EXPECT_EQ(touching(0.0), 1U);
+}
+
+TEST(ObstacleModel, BadMergeParametersAreNamedAtStart) {
+  const ModuleContext context;
+  const auto message = [&](double merge_gate, double extent) -> std::string {
+    ObstacleModel model;
+    ObstacleModelParameters p;
+    p.error_models_file.clear();  // the paper's error models: no file needed
+    p.merge_gate = merge_gate;
+    p.merge_extent_std_m = extent;
+    model.setParameters(p);
+    try {
+      model.start(context);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message(9.21, 0.04), "");
+  EXPECT_NE(message(-1.0, 0.04).find("ObstacleModel merge_gate: -1"), std::string::npos);
+  EXPECT_NE(message(9.21, std::numeric_limits<double>::quiet_NaN()).find("merge_extent_std_m"),
+            std::string::npos);
 }
 
 TEST(ObstacleModel, StaleTracksAreRemoved) {

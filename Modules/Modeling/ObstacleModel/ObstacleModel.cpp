@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <tuple>
+#include <utility>
 
+#include "Framework/Error.h"
 #include "Framework/Math/CovarianceMath.h"
 #include "Framework/Math/Pose2DMath.h"
 #include "Framework/ModuleRegistry.h"
@@ -12,6 +15,11 @@
 namespace cuefusion {
 
 void ObstacleModel::start(const ModuleContext& context) {
+  for (const auto& [key, value] : {std::pair{"merge_gate", params.merge_gate},
+                                   std::pair{"merge_extent_std_m", params.merge_extent_std_m}})
+    if (!(value >= 0.0 && std::isfinite(value)))
+      throw Error(std::string("ObstacleModel ") + key + ": " + std::to_string(value) +
+                  " (0 or more, finite)");
   if (params.error_models_file.empty()) {
     models_ = SchemeErrorModels::paperDefaults();
     return;
