@@ -344,19 +344,15 @@ void ObstacleModel::bootstrapVelocity(Track& track) {
 double ObstacleModel::mergeMahalanobisSquared(const Track& a, const Track& b) const {
   // A scheme's distance error persists over a track's life (a biased size in the image), so
   // the filter's covariance understates how far two tracks of one robot may lie apart along
-  // their bearings: each adds its last measurement's expected radial error.
-  // Detections of one robot also differ by where on its body they fall (merge_extent_std_m).
-  const double extent = params.merge_extent_std_m * params.merge_extent_std_m;
-  const auto covariance = [extent](const Track& t) {
+  // their bearings: each adds its last measurement's expected radial error. Detections of one
+  // robot also differ by where on its body they fall (merge_extent_std_m, in every direction).
+  const double extent = params.merge_extent_std_m;
+  const auto persistent = [extent](const Track& t) {
     const Eigen::Vector2d p = t.filter.position();
-    const Eigen::Vector2d u =
-        p.norm() > 1e-9 ? Eigen::Vector2d(p.normalized()) : Eigen::Vector2d::UnitX();
-    return Eigen::Matrix2d(t.filter.positionCovariance() +
-                           t.distance_std_m * t.distance_std_m * u * u.transpose() +
-                           extent * Eigen::Matrix2d::Identity());
+    return polarCovariance(std::atan2(p.y(), p.x()), std::hypot(t.distance_std_m, extent), extent);
   };
-  const Eigen::Vector2d difference = a.filter.position() - b.filter.position();
-  return difference.dot((covariance(a) + covariance(b)).ldlt().solve(difference));
+  return a.filter.mahalanobisSquared(b.filter.position(),
+                                     b.filter.positionCovariance() + persistent(a) + persistent(b));
 }
 
 int ObstacleModel::mergeTracks() {
