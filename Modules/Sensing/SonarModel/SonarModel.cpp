@@ -21,18 +21,18 @@ bool SonarModel::accept(double distance_m, int& rejected) const {
 }
 
 void SonarModel::start(const ModuleContext& /*context*/) {
-  if (!(params.cone_half_width_rad >= 0.0 && params.cone_half_width_rad < 1.5708))
-    throw Error("SonarModel cone_half_width_rad: " + std::to_string(params.cone_half_width_rad) +
-                " (0 to pi / 2)");
-  const StructureEchoParameters& e = params.structure_echoes;
-  const auto bad = [](const char* key, double value, const char* wanted) {
-    throw Error(std::string("SonarModel structure_echoes.") + key + ": " + std::to_string(value) +
-                " (" + wanted + ")");
+  const auto bad = [](const std::string& key, double value, const char* wanted) {
+    throw Error("SonarModel " + key + ": " + std::to_string(value) + " (" + wanted + ")");
   };
-  if (e.rays_per_cone < 1) bad("rays_per_cone", e.rays_per_cone, "at least 1");
-  if (!(e.tolerance_m >= 0.0)) bad("tolerance_m", e.tolerance_m, "0 or more");
-  if (!(e.pose_deviations >= 0.0)) bad("pose_deviations", e.pose_deviations, "0 or more");
-  if (!std::isfinite(e.mount_forward_m)) bad("mount_forward_m", e.mount_forward_m, "finite");
+  if (!(params.cone_half_width_rad >= 0.0 && params.cone_half_width_rad < 1.5708))
+    bad("cone_half_width_rad", params.cone_half_width_rad, "0 to pi / 2");
+  const StructureEchoParameters& e = params.structure_echoes;
+  const std::string echoes = "structure_echoes.";
+  if (e.rays_per_cone < 1) bad(echoes + "rays_per_cone", e.rays_per_cone, "at least 1");
+  if (!(e.tolerance_m >= 0.0)) bad(echoes + "tolerance_m", e.tolerance_m, "0 or more");
+  if (!(e.pose_deviations >= 0.0)) bad(echoes + "pose_deviations", e.pose_deviations, "0 or more");
+  if (!std::isfinite(e.mount_forward_m))
+    bad(echoes + "mount_forward_m", e.mount_forward_m, "finite");
   const KnownFieldStructure& f = e.structure;
   for (const auto& [key, value] : {std::pair{"structure.barrier_half_x_m", f.barrier_half_x_m},
                                    std::pair{"structure.barrier_half_y_m", f.barrier_half_y_m},
@@ -40,7 +40,8 @@ void SonarModel::start(const ModuleContext& /*context*/) {
                                    std::pair{"structure.goal_half_width_m", f.goal_half_width_m},
                                    std::pair{"structure.goal_depth_m", f.goal_depth_m},
                                    std::pair{"structure.goal_post_radius_m", f.goal_post_radius_m}})
-    if (!(value >= 0.0 && std::isfinite(value))) bad(key, value, "0 (none) or more, finite");
+    if (!(value >= 0.0 && std::isfinite(value)))
+      bad(echoes + key, value, "0 (none) or more, finite");
 }
 
 bool SonarModel::structureEcho(double distance_m, double axis_rad) const {
