@@ -42,14 +42,8 @@ vo_weight_s: 2.0  # penalty = weight * (1/time to contact - 1/horizon); distance
 vo_margin_m: 0.06  # contact: footprints nearer than this (+ the track's uncertainty)
 vo_directions: 24  # sampled directions, each at 1/3, 2/3 and all of the ellipse
 vo_urgent_s: 1.5  # contact predicted sooner: no turning, all of the ellipse for walking
-boundary_half_x_m: 5.2  # carpet edges (field frame half sizes, 10.4 x 7.4 m) are obstacles too; 0: none
-boundary_half_y_m: 3.7
-boundary_influence_m: 1.0  # an edge nearer than this is a still obstacle just beyond it
+boundary_influence_m: 1.0  # the field's structure (FieldStructureProvider.yaml: carpet edges, posts, nets) nearer than this is a still obstacle just beyond it
 vo_velocity_sigmas: 2.0  # the velocity filter's contact distance grows by this many velocity std per second predicted
 vo_max_growth_mps: 0.2  # at most this (a walking robot's top speed)
 stand_turn_radps: 0.0  # > 0: a standing robot turns on the spot towards the direction unseen longest (halves the contacts while standing in the oracle scenes; not adopted, docs/results-navigation.md Session 13)
 stand_unseen_after_s: 2.0  # ... while that was unseen for more than this
-goal_line_half_x_m: 4.5  # the goals are known structure: posts and net sides nearer than boundary_influence_m are still obstacles; 0: none
-goal_half_width_m: 0.75  # post centres (SPL goal 1.5 m wide)
-goal_depth_m: 0.5
-goal_post_radius_m: 0.05

@@ -5,18 +5,11 @@ right_axis_rad: -0.4363
 cone_half_width_rad: 0.5236  # each cone hears within +-30 deg of its axis (ObstacleModel takes it from the percept)
 both_tolerance_m: 0.15
 blind_edge_tolerance_m: 0.005  # a reading this near min_range_m is the blind zone edge: only an upper bound (nearer echoes read as the minimum)
-# Echoes of the field's known structure (seen from RobotPose) are not obstacles: the walker
-# avoids the structure from the map, and a track made of the barrier's echo walks along with
-# the robot (docs/fusion.md, "Sonar and the field's structure").
+# Echoes of the field's known structure (FieldStructureProvider.yaml, seen from RobotPose) are
+# not obstacles: the walker avoids the structure from the map, and a track made of the
+# barrier's echo walks along with the robot (docs/fusion.md, "Sonar and the field's structure").
 structure_echoes:
   enabled: true
-  structure:  # SPL field; 0 switches a part off
-    barrier_half_x_m: 5.2  # inner faces of the barrier (carpet 10.4 x 7.4 m)
-    barrier_half_y_m: 3.7
-    goal_line_half_x_m: 4.5
-    goal_half_width_m: 0.75  # post centres
-    goal_depth_m: 0.5
-    goal_post_radius_m: 0.05
   mount_forward_m: 0.05  # sensors in front of the body centre
   rays_per_cone: 31  # the cone searched every 2 deg
   tolerance_m: 0.1  # an echo no nearer than the structure minus this (+ 2 pose deviations) is the structure

@@ -115,7 +115,7 @@ TEST(CheckConfig, WarnsWhenAScenarioFileDropsADefaultThatDiffersFromTheCode) {
   EXPECT_TRUE(app::checkScenario(config.root(), "s").warnings.empty());
 }
 
-TEST(CheckConfig, TheWalkersFieldStructureMustBeTheScenariosField) {
+TEST(CheckConfig, TheKnownFieldStructureMustBeTheScenariosField) {
   TempConfig config;
   config.write("Default/modules.yaml",
                "boundary: [FrameInfo, MotionRequest, RobotPose, TrackedObstacles]\n");
@@ -125,26 +125,31 @@ TEST(CheckConfig, TheWalkersFieldStructureMustBeTheScenariosField) {
                "name: small\nduration_s: 10\nlocation:\n  field: {length_m: 6.0, width_m: 4.0, "
                "border_m: 0.5, goal_width_m: 1.4, penalty_area_width_m: 2.2, "
                "goal_area_width_m: 1.4}\nrobots:\n  - {id: 0, team: red, pose: [0, 0, 0]}\n");
-  // The SPL field's edges, 5.2 x 3.7 m.
-  const auto spl = config.write("Default/PotentialFieldWalker.yaml",
-                                "goal_line_half_x_m: 4.5\nboundary_half_x_m: 5.2\n");
+  // The SPL field's edges, 5.2 x 3.7 m, which the walker's FieldStructureProvider reads.
+  const auto spl = config.write("Default/FieldStructureProvider.yaml",
+                                "goal_line_half_x_m: 4.5\nbarrier_half_x_m: 5.2\n");
   auto [status, output] = runCli("check-config --config " + config.root().string());
   EXPECT_EQ(status, 1) << output;
-  EXPECT_NE(output.find(spl.string() + ":2: key 'boundary_half_x_m': 5.2 does not match the "
+  EXPECT_NE(output.find(spl.string() + ":2: key 'barrier_half_x_m': 5.2 does not match the "
                                        "scenario's field: the carpet's half length is 3.5"),
             std::string::npos)
       << output;
-  // The scenario's own walker file with its field's structure is valid; the goals are checked
-  // too, and 0 switches a structure off.
-  const auto own = config.write("Scenarios/small/PotentialFieldWalker.yaml",
-                                "boundary_half_x_m: 3.5\nboundary_half_y_m: 0\n"
+  // The scenario's own field file is valid; the goals are checked too, and 0 switches a
+  // structure off.
+  const auto own = config.write("Scenarios/small/FieldStructureProvider.yaml",
+                                "barrier_half_x_m: 3.5\nbarrier_half_y_m: 0\n"
                                 "goal_line_half_x_m: 3.0\ngoal_half_width_m: 0.75\n");
   std::tie(status, output) = runCli("check-config --config " + config.root().string());
   EXPECT_EQ(status, 1) << output;
   EXPECT_NE(output.find(own.string() + ":4: key 'goal_half_width_m'"), std::string::npos) << output;
-  config.write("Scenarios/small/PotentialFieldWalker.yaml",
-               "boundary_half_x_m: 3.5\nboundary_half_y_m: 0\n"
+  config.write("Scenarios/small/FieldStructureProvider.yaml",
+               "barrier_half_x_m: 3.5\nbarrier_half_y_m: 0\n"
                "goal_line_half_x_m: 3.0\ngoal_half_width_m: 0.7\n");
+  std::tie(status, output) = runCli("check-config --config " + config.root().string());
+  EXPECT_EQ(status, 0) << output;
+  // Without a module that needs the structure, nothing holds it against the field.
+  config.write("Scenarios/small/modules.yaml", "");
+  config.write("Scenarios/small/FieldStructureProvider.yaml", "barrier_half_x_m: 9.0\n");
   std::tie(status, output) = runCli("check-config --config " + config.root().string());
   EXPECT_EQ(status, 0) << output;
 }

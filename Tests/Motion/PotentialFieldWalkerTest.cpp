@@ -27,6 +27,7 @@ struct Harness {
   FrameInfo frame;
   MotionRequest motion;
   RobotPose pose;
+  KnownFieldStructure field;  // the SPL field
   TrackedObstacles tracked;
   WalkRequest out;
 
@@ -34,6 +35,7 @@ struct Harness {
     walker.frame.bind(frame);
     walker.motion.bind(motion);
     walker.pose.bind(pose);
+    walker.field.bind(field);
     walker.obstacles.bind(tracked);
     motion.mode = MotionRequest::Mode::walk_to_target;
     pose.valid = true;
@@ -584,9 +586,7 @@ TEST(PotentialFieldWalker, CarpetEdgeIsAnObstacle) {
   // A target just beyond the carpet's edge (y = 3.7): the robot stays inside it.
   auto run = [](double half_y) {
     Harness h;
-    PotentialFieldParameters p = h.walker.parameters();
-    p.boundary_half_y_m = half_y;
-    h.walker.setParameters(p);
+    h.field.barrier_half_y_m = half_y;
     h.pose.pose = {{0.0, 3.2}, 0.0};
     h.target(2.0, 3.75);
     const LoopResult r = simulate(h, {}, 20.0, 0.02);
@@ -604,9 +604,7 @@ TEST(PotentialFieldWalker, GoalPostsAndNetsAreObstacles) {
   // goals known the robot keeps off the post and the net; without them it walks through both.
   auto run = [](double goal_line_half_x) {
     Harness h;
-    PotentialFieldParameters p = h.walker.parameters();
-    p.goal_line_half_x_m = goal_line_half_x;
-    h.walker.setParameters(p);
+    h.field.goal_line_half_x_m = goal_line_half_x;
     h.pose.pose = {{3.7, -0.75}, 0.0};
     h.target(4.75, -0.75);
     const LoopResult r = simulate(h, {}, 20.0, 0.02);

@@ -13,7 +13,8 @@ namespace {
 
 struct SonarFixture : ::testing::Test {
   SonarData data;
-  RobotPose pose;  // invalid: no structure is known to be near
+  RobotPose pose;             // invalid: no structure is known to be near
+  KnownFieldStructure field;  // the SPL field
   SonarModel model;
   SonarObstaclePercept run(double left_m, double right_m) {
     data.left_distance_m = left_m;
@@ -21,6 +22,7 @@ struct SonarFixture : ::testing::Test {
     data.updated = true;
     model.sonar.bind(data);
     model.pose.bind(pose);
+    model.field.bind(field);
     SonarObstaclePercept out;
     model.update(out);
     return out;
@@ -114,6 +116,7 @@ TEST_F(SonarFixture, NoNewMeasurementGivesNoObstacle) {
   data.updated = false;
   model.sonar.bind(data);
   model.pose.bind(pose);
+  model.field.bind(field);
   SonarObstaclePercept out;
   model.update(out);
   EXPECT_FALSE(out.valid);
@@ -150,6 +153,20 @@ TEST_F(SonarFixture, AnEchoOfTheKnownBarrierIsNoObstacleButTheConeStaysFreeUpToI
   EXPECT_DOUBLE_EQ(p.distance_m, 0.3);
   EXPECT_EQ(p.structure_echoes, 1);
   EXPECT_EQ(model.structureEchoesTotal(), 2);
+}
+
+TEST_F(SonarFixture, TheStructureIsTheKnownFieldStructureItIsGiven) {
+  // The same echo in a field whose barrier is 0.3 m further out (or has none) is an obstacle.
+  faceTheBarrierWithTheLeftSensor(pose);
+  const double echo_m = kBarrierFromLeftSensorM + 0.01;
+  EXPECT_FALSE(run(echo_m, 5.0).valid);
+  field.barrier_half_y_m = 4.0;
+  EXPECT_TRUE(run(echo_m, 5.0).valid);
+  field.barrier_half_y_m = 0.0;
+  EXPECT_TRUE(run(echo_m, 5.0).valid);
+  // The barrier moved in to where the echo is: the echo is the structure again.
+  field.barrier_half_y_m = 3.7 - 0.2;
+  EXPECT_FALSE(run(echo_m - 0.2, 5.0).valid);
 }
 
 TEST_F(SonarFixture, ThePoseUncertaintyWidensTheStructuresTolerance) {
@@ -195,9 +212,6 @@ TEST_F(SonarFixture, BadStructureParametersAreNamedAtStart) {
   bad = {};
   bad.structure_echoes.tolerance_m = -0.1;
   expect_named(bad, "tolerance_m");
-  bad = {};
-  bad.structure_echoes.structure.goal_depth_m = std::numeric_limits<double>::quiet_NaN();
-  expect_named(bad, "structure.goal_depth_m");
   bad = {};
   bad.cone_half_width_rad = 2.0;
   model.setParameters(bad);

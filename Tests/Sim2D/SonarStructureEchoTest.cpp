@@ -34,8 +34,10 @@ Count run(const Pose2D& pose, const Pose2D* other = nullptr) {
   robot_pose.pose = pose;
   robot_pose.valid = true;
   SonarData data;
+  const KnownFieldStructure field;  // Sim2D's default field is the SPL field
   model.sonar.bind(data);
   model.pose.bind(robot_pose);
+  model.field.bind(field);
   Count count;
   for (int cycle = 0; cycle < 200; ++cycle) {
     data = sim.measureSonar(0);

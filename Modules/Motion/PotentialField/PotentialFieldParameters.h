@@ -71,18 +71,10 @@ struct PotentialFieldParameters {
   double vo_weight_s = 1.0;     ///< penalty = weight * (1/time to contact - 1/horizon)
   double vo_margin_m = 0.06;    ///< contact: footprints nearer than this (+ uncertainty)
   int vo_directions = 24;       ///< sampled walk directions (each at 3 speeds)
-  /// The carpet's edges (field frame, half sizes; 0: none) are obstacles too: the point of each
-  /// edge nearest the robot, if nearer than boundary_influence_m, is a still obstacle just
-  /// beyond it, so that the robot is not herded into the barrier.
-  double boundary_half_x_m = 5.2;  ///< SPL carpet: 10.4 x 7.4 m
-  double boundary_half_y_m = 3.7;
+  /// The field's known structure (KnownFieldStructure) is an obstacle too: the point of each
+  /// carpet edge, goal post and net side nearest the robot, if nearer than this, is a still
+  /// obstacle just beyond it, so that the robot is not herded into the barrier or a goal.
   double boundary_influence_m = 1.0;
-  /// The goals (field frame; 0: none) are known structure too: each post and net side nearer
-  /// than boundary_influence_m is a still obstacle whose near edge is the post's or net's.
-  double goal_line_half_x_m = 4.5;  ///< SPL: the goal lines at x = +-4.5 m
-  double goal_half_width_m = 0.75;  ///< post centres at y = +-0.75 m
-  double goal_depth_m = 0.5;        ///< the net's back, behind the goal line
-  double goal_post_radius_m = 0.05;
   double vo_urgent_s = 1.5;  ///< contact predicted sooner: no turning (all the ellipse to walk)
   /// A track's velocity std (major axis) times this is how fast its contact distance grows
   /// with prediction time (0: velocities are taken as certain), at most vo_max_growth_mps:
@@ -146,13 +138,7 @@ struct PotentialFieldParameters {
     v("vo_max_growth_mps", vo_max_growth_mps);
     v("stand_turn_radps", stand_turn_radps);
     v("stand_unseen_after_s", stand_unseen_after_s);
-    v("boundary_half_x_m", boundary_half_x_m);
-    v("boundary_half_y_m", boundary_half_y_m);
     v("boundary_influence_m", boundary_influence_m);
-    v("goal_line_half_x_m", goal_line_half_x_m);
-    v("goal_half_width_m", goal_half_width_m);
-    v("goal_depth_m", goal_depth_m);
-    v("goal_post_radius_m", goal_post_radius_m);
   }
 };
 

@@ -14,7 +14,7 @@ void PotentialFieldWalker::addBoundary() {
     return;
   int id = -1;
   for (int axis = 0; axis < 2; ++axis) {
-    const double half = axis == 0 ? params.boundary_half_x_m : params.boundary_half_y_m;
+    const double half = axis == 0 ? field->barrier_half_x_m : field->barrier_half_y_m;
     for (double sign : {1.0, -1.0}) {
       // The edge's point nearest the robot.
       Eigen::Vector2d edge = pose->pose.translation_m;
@@ -42,12 +42,12 @@ void PotentialFieldWalker::addStillSurface(int id, const Eigen::Vector2d& surfac
 }
 
 void PotentialFieldWalker::addGoals() {
-  if (params.goal_line_half_x_m <= 0.0 || !pose->valid || !pose->pose.translation_m.allFinite() ||
+  if (field->goal_line_half_x_m <= 0.0 || !pose->valid || !pose->pose.translation_m.allFinite() ||
       !std::isfinite(pose->pose.rotation_rad))
     return;
   const Eigen::Vector2d robot = pose->pose.translation_m;
-  const double gx = params.goal_line_half_x_m;
-  const double gy = params.goal_half_width_m;
+  const double gx = field->goal_line_half_x_m;
+  const double gy = field->goal_half_width_m;
   int id = -5;
   for (double side : {1.0, -1.0}) {
     for (double y : {gy, -gy}) {
@@ -55,13 +55,13 @@ void PotentialFieldWalker::addGoals() {
       const Eigen::Vector2d towards_robot = robot - post;
       const double distance = towards_robot.norm();
       const Eigen::Vector2d surface =
-          distance > params.goal_post_radius_m
-              ? Eigen::Vector2d(post + towards_robot / distance * params.goal_post_radius_m)
+          distance > field->goal_post_radius_m
+              ? Eigen::Vector2d(post + towards_robot / distance * field->goal_post_radius_m)
               : robot;
       addStillSurface(id--, surface);
     }
     // The net: its two sides and back, behind the goal line (posts to the back corners).
-    const double back = side * (gx + params.goal_depth_m);
+    const double back = side * (gx + field->goal_depth_m);
     const Eigen::Vector2d corners[4] = {{side * gx, gy}, {back, gy}, {back, -gy}, {side * gx, -gy}};
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector2d a = corners[i];

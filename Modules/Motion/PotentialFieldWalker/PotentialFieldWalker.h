@@ -4,6 +4,7 @@
 #include "Modules/Motion/PotentialField/PotentialFieldParameters.h"
 #include "Representations/Behavior/MotionRequest.h"
 #include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Modeling/KnownFieldStructure.h"
 #include "Representations/Modeling/RobotPose.h"
 #include "Representations/Modeling/TrackedObstacles.h"
 #include "Representations/Motion/WalkRequest.h"
@@ -17,6 +18,7 @@ class PotentialFieldWalker : public Module<PotentialFieldParameters> {
   Requires<FrameInfo> frame{this};
   Requires<MotionRequest> motion{this};
   Requires<RobotPose> pose{this};
+  Requires<KnownFieldStructure> field{this};
   Requires<TrackedObstacles> obstacles{this};
   Provides<WalkRequest> walk{this};
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <utility>
 
 #include "Framework/Error.h"
 #include "Framework/Math/Pose2DMath.h"
 #include "Framework/ModuleRegistry.h"
+#include "Modules/Sensing/StructureEcho/StructureRays.h"
 
 namespace cuefusion {
 
@@ -33,15 +33,6 @@ void SonarModel::start(const ModuleContext& /*context*/) {
   if (!(e.pose_deviations >= 0.0)) bad(echoes + "pose_deviations", e.pose_deviations, "0 or more");
   if (!std::isfinite(e.mount_forward_m))
     bad(echoes + "mount_forward_m", e.mount_forward_m, "finite");
-  const KnownFieldStructure& f = e.structure;
-  for (const auto& [key, value] : {std::pair{"structure.barrier_half_x_m", f.barrier_half_x_m},
-                                   std::pair{"structure.barrier_half_y_m", f.barrier_half_y_m},
-                                   std::pair{"structure.goal_line_half_x_m", f.goal_line_half_x_m},
-                                   std::pair{"structure.goal_half_width_m", f.goal_half_width_m},
-                                   std::pair{"structure.goal_depth_m", f.goal_depth_m},
-                                   std::pair{"structure.goal_post_radius_m", f.goal_post_radius_m}})
-    if (!(value >= 0.0 && std::isfinite(value)))
-      bad(echoes + key, value, "0 (none) or more, finite");
 }
 
 bool SonarModel::structureEcho(double distance_m, double axis_rad) const {
@@ -53,7 +44,7 @@ bool SonarModel::structureEcho(double distance_m, double axis_rad) const {
   const double deviation = std::isfinite(pose->deviation_m) ? pose->deviation_m : 0.0;
   const double tolerance = e.tolerance_m + e.pose_deviations * deviation;
   const double structure_m =
-      coneDistanceToStructure(e.structure, origin, pose->pose.rotation_rad + axis_rad,
+      coneDistanceToStructure(*field, origin, pose->pose.rotation_rad + axis_rad,
                               params.cone_half_width_rad, e.rays_per_cone, params.max_range_m);
   return distance_m >= structure_m - tolerance;
 }

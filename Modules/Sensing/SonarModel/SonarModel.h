@@ -1,16 +1,16 @@
 #pragma once
 #include "Framework/Module.h"
-#include "Modules/Sensing/StructureEcho/KnownFieldStructure.h"
 #include "Representations/Infrastructure/SonarData.h"
+#include "Representations/Modeling/KnownFieldStructure.h"
 #include "Representations/Modeling/RobotPose.h"
 #include "Representations/Sensing/SonarObstaclePercept.h"
 
 namespace cuefusion {
 
-/// How SonarModel recognises echoes of the field's known structure (barrier, posts, nets).
+/// How SonarModel recognises echoes of the field's known structure (barrier, posts, nets;
+/// the structure itself is KnownFieldStructure, shared with the walker).
 struct StructureEchoParameters {
   bool enabled = true;
-  KnownFieldStructure structure;
   double mount_forward_m = 0.05;  ///< the sensors sit this far in front of the centre
   int rays_per_cone = 31;         ///< the cone is searched for structure every 2 deg
   /// An echo no nearer than the structure in its cone minus this (sonar noise and the
@@ -20,7 +20,6 @@ struct StructureEchoParameters {
   template <class V>
   void visit(V& v) {
     v("enabled", enabled);
-    v("structure", structure);
     v("mount_forward_m", mount_forward_m);
     v("rays_per_cone", rays_per_cone);
     v("tolerance_m", tolerance_m);
@@ -62,6 +61,7 @@ class SonarModel : public Module<SonarModelParameters> {
  public:
   Requires<SonarData> sonar{this};
   Requires<RobotPose> pose{this};
+  Requires<KnownFieldStructure> field{this};
   Provides<SonarObstaclePercept> percept{this};
 
   void start(const ModuleContext& context) override;

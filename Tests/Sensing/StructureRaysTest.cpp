@@ -1,5 +1,5 @@
-// KnownFieldStructure: ray and cone distances to the barrier, the goal posts and the nets.
-#include "Modules/Sensing/StructureEcho/KnownFieldStructure.h"
+// StructureRays: ray and cone distances to the barrier, the goal posts and the nets.
+#include "Modules/Sensing/StructureEcho/StructureRays.h"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ double ray(const Eigen::Vector2d& origin, double angle_rad, double range_m = kFa
                                 range_m);
 }
 
-TEST(KnownFieldStructure, RaysHitTheBarrierFromInside) {
+TEST(StructureRays, RaysHitTheBarrierFromInside) {
   EXPECT_NEAR(ray({0.0, 0.0}, M_PI / 2), 3.7, 1e-12);
   EXPECT_NEAR(ray({1.0, -3.0}, -M_PI / 2), 0.7, 1e-12);
   // Obliquely: 1 m from the +y wall at 45 degrees.
@@ -27,7 +27,7 @@ TEST(KnownFieldStructure, RaysHitTheBarrierFromInside) {
   EXPECT_NEAR(ray({3.0, 1.5}, 0.0), 2.2, 1e-12);
 }
 
-TEST(KnownFieldStructure, RaysHitThePostsAndTheNet) {
+TEST(StructureRays, RaysHitThePostsAndTheNet) {
   // Straight at the +x goal's left post from its front: its surface, 0.05 m before the centre.
   EXPECT_NEAR(ray({3.5, 0.75}, 0.0), 1.0 - 0.05, 1e-12);
   // Into the goal mouth: the net's back at x = 5.0, not the barrier at 5.2.
@@ -39,7 +39,7 @@ TEST(KnownFieldStructure, RaysHitThePostsAndTheNet) {
   EXPECT_DOUBLE_EQ(ray({4.5, 0.75}, 1.0), 0.0);
 }
 
-TEST(KnownFieldStructure, NothingBeyondTheRangeOrSwitchedOff) {
+TEST(StructureRays, NothingBeyondTheRangeOrSwitchedOff) {
   EXPECT_TRUE(std::isinf(ray({0.0, 0.0}, M_PI / 2, 1.5)));
   EXPECT_NEAR(ray({0.0, 2.5}, M_PI / 2, 1.5), 1.2, 1e-12);
   KnownFieldStructure none;
@@ -53,7 +53,7 @@ TEST(KnownFieldStructure, NothingBeyondTheRangeOrSwitchedOff) {
   EXPECT_NEAR(ray({4.0, 0.75}, 0.0, kFar, posts_only), 0.45, 1e-12);
 }
 
-TEST(KnownFieldStructure, TheConeFindsTheNearestStructureAcrossItsWidth) {
+TEST(StructureRays, TheConeFindsTheNearestStructureAcrossItsWidth) {
   // Facing along the +y wall 0.3 m from it: the axis sees the far barrier, the cone's left
   // edge (30 degrees) the near wall at 0.3 / sin(30 deg) = 0.6 m.
   const double cone = coneDistanceToStructure(kSpl, {0.0, 3.4}, 0.0, M_PI / 6, 31, kFar);

@@ -1,4 +1,4 @@
-#include "Modules/Sensing/StructureEcho/KnownFieldStructure.h"
+#include "Modules/Sensing/StructureEcho/StructureRays.h"
 
 #include <algorithm>
 #include <cmath>
