@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <string>
-#include <utility>
 
 #include "Framework/Error.h"
 #include "Framework/ModuleRegistry.h"
@@ -14,14 +13,12 @@ void FieldStructureProvider::start(const ModuleContext& /*context*/) {
     throw Error("FieldStructureProvider " + key + ": " + std::to_string(value) + " (" + wanted +
                 ")");
   };
-  const KnownFieldStructure& f = params.structure;
-  for (const auto& [key, value] : {std::pair{"barrier_half_x_m", f.barrier_half_x_m},
-                                   std::pair{"barrier_half_y_m", f.barrier_half_y_m},
-                                   std::pair{"goal_line_half_x_m", f.goal_line_half_x_m},
-                                   std::pair{"goal_half_width_m", f.goal_half_width_m},
-                                   std::pair{"goal_depth_m", f.goal_depth_m},
-                                   std::pair{"goal_post_radius_m", f.goal_post_radius_m}})
+  // Every key the parameters have, as visit() lists them.
+  auto measure = [&bad](const char* key, const double& value) {
     if (!(value >= 0.0 && std::isfinite(value))) bad(key, value, "0 (none) or more, finite");
+  };
+  params.visit(measure);
+  const KnownFieldStructure& f = params.structure;
   // The nets stand on the carpet: a goal beyond the barrier is a typo, not a field.
   if (f.goal_line_half_x_m > 0.0 && f.barrier_half_x_m > 0.0 &&
       f.goal_line_half_x_m + f.goal_depth_m > f.barrier_half_x_m)
