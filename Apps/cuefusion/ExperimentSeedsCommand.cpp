@@ -20,21 +20,18 @@
 namespace cuefusion::app {
 namespace {
 
-/// One seed's outcome: the run's summary.json without its wall-clock fields.
-nlohmann::json runSeed(const sim2d::ScenarioLocation& location, const std::filesystem::path& root,
-                       std::uint64_t seed, std::optional<double> duration_s) {
+/// One seed's outcome (runOutcome: the summary without its wall-clock fields).
+nlohmann::json runSeed(const sim2d::ScenarioSettings& scenario, const std::string& config_scenario,
+                       const std::filesystem::path& root, std::uint64_t seed,
+                       std::optional<double> duration_s) {
   sim2d::SimulatorOptions options;
   options.duration_s = duration_s;
   options.config_root = root;
-  options.config_scenario = location.config_scenario;
+  options.config_scenario = config_scenario;
   options.seed = seed;
-  sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
-  while (!sim.finished()) sim.runCycle();
-  nlohmann::json summary = sim2d::runSummary(sim, sim.scenario().name, 0.0);
-  // Wall time differs from run to run; the output must not.
-  summary.erase("wall_time_s");
-  summary.erase("realtime_factor");
-  return summary;
+  sim2d::Simulator sim(scenario, options);
+  sim.run();
+  return sim2d::runOutcome(sim, scenario.name);
 }
 
 /// The robots the framework's cognition drives (the others are scripted walkers).
@@ -95,6 +92,8 @@ int runExperimentSeeds(const std::vector<std::string>& argv) {
   }
   const std::filesystem::path root = args.get("config");
   const sim2d::ScenarioLocation location = sim2d::resolveScenario(root, args.get("scenario"));
+  // Read once: a bad file is one error before any run, and every run starts from the same settings.
+  const sim2d::ScenarioSettings scenario = sim2d::loadScenarioFile(location.file);
   const bool json = args.has("json");
   const bool progress = !args.has("quiet");
 
@@ -103,16 +102,14 @@ int runExperimentSeeds(const std::vector<std::string>& argv) {
   double clearance_sum = 0.0;
   int clearance_count = 0;
   nlohmann::json seeds = nlohmann::json::array();
-  std::string name;
   runInOrder<nlohmann::json>(
       trials, jobs,
       [&](int i) {
-        return runSeed(location, root,
+        return runSeed(scenario, location.config_scenario, root,
                        static_cast<std::uint64_t>(first) + static_cast<std::uint64_t>(i),
                        duration_s);
       },
       [&](int i, nlohmann::json&& summary) {
-        name = summary["scenario"].get<std::string>();
         const auto seed = summary["seed"].get<std::uint64_t>();
         if (summary["passed"].get<bool>()) ++passed;
         std::vector<std::string> failed;
@@ -134,15 +131,18 @@ int runExperimentSeeds(const std::vector<std::string>& argv) {
   if (json) {
     nlohmann::json failed = nlohmann::json::object();
     for (const auto& [type, list] : failed_by_predicate) failed[type] = list;
-    const nlohmann::json out{{"scenario", name},       {"first_seed", first},
-                             {"trials", trials},       {"passed", passed},
-                             {"failed_seeds", failed}, {"mean_min_clearance_m", mean_clearance_m},
+    const nlohmann::json out{{"scenario", scenario.name},
+                             {"first_seed", first},
+                             {"trials", trials},
+                             {"passed", passed},
+                             {"failed_seeds", failed},
+                             {"mean_min_clearance_m", mean_clearance_m},
                              {"runs", seeds}};
     std::cout << out.dump(2) << "\n";
     return 0;
   }
   std::printf("experiment seeds: scenario %s, seeds %d..%d: %d of %d pass every predicate\n",
-              name.c_str(), first, first + trials - 1, passed, trials);
+              scenario.name.c_str(), first, first + trials - 1, passed, trials);
   for (const auto& [type, list] : failed_by_predicate) {
     std::string which;
     for (const auto seed : list) which += (which.empty() ? "" : ", ") + std::to_string(seed);

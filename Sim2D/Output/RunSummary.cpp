@@ -9,8 +9,7 @@ namespace {
 nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 }  // namespace
 
-nlohmann::json runSummary(const Simulator& sim, const std::string& scenario_name,
-                          double wall_time_s) {
+nlohmann::json runOutcome(const Simulator& sim, const std::string& scenario_name) {
   using nlohmann::json;
   json robots = json::array();
   const auto& scenario = sim.scenario();
@@ -48,17 +47,20 @@ nlohmann::json runSummary(const Simulator& sim, const std::string& scenario_name
                           {"passed", p.passed},
                           {"detail", p.detail}});
   }
-  const double sim_time = sim.time_s();
-  return {{"scenario", scenario_name},
-          {"seed", scenario.seed},
-          {"sim_time_s", sim_time},
-          {"cycles", sim.cycle()},
-          {"camera", sim.cameraEnabled()},
-          {"wall_time_s", wall_time_s},
-          {"realtime_factor", wall_time_s > 0.0 ? json(sim_time / wall_time_s) : json(nullptr)},
-          {"passed", passed},
-          {"robots", robots},
-          {"predicates", predicates}};
+  return {
+      {"scenario", scenario_name}, {"seed", scenario.seed},         {"sim_time_s", sim.time_s()},
+      {"cycles", sim.cycle()},     {"camera", sim.cameraEnabled()}, {"passed", passed},
+      {"robots", robots},          {"predicates", predicates},
+  };
+}
+
+nlohmann::json runSummary(const Simulator& sim, const std::string& scenario_name,
+                          double wall_time_s) {
+  nlohmann::json summary = runOutcome(sim, scenario_name);
+  summary["wall_time_s"] = wall_time_s;
+  summary["realtime_factor"] =
+      wall_time_s > 0.0 ? nlohmann::json(sim.time_s() / wall_time_s) : nlohmann::json(nullptr);
+  return summary;
 }
 
 nlohmann::json groundTruthJson(const GroundTruth& truth) {

@@ -6,8 +6,11 @@
 
 namespace cuefusion::sim2d {
 
-/// summary.json of a run: scenario, seed, times, passed, per-robot safety metrics and the
-/// predicates. Everything but wall_time_s and realtime_factor depends only on the run.
+/// What a run's outcome is: scenario, seed, simulated time, passed, per-robot safety metrics and
+/// the predicates. Depends only on the run (the same seed and config give the same bytes).
+nlohmann::json runOutcome(const Simulator& sim, const std::string& scenario_name);
+
+/// summary.json of a run: runOutcome plus the wall-clock fields wall_time_s and realtime_factor.
 nlohmann::json runSummary(const Simulator& sim, const std::string& scenario_name,
                           double wall_time_s);
 

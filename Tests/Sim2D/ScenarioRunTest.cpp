@@ -25,10 +25,7 @@ std::string runDump(const std::string& scenario, std::uint64_t seed, double dura
   options.camera = false;
   Simulator sim(loadScenarioFile(location.file), options);
   sim.run();
-  nlohmann::json summary = runSummary(sim, scenario, 1.0);
-  summary.erase("wall_time_s");
-  summary.erase("realtime_factor");
-  return summary.dump();
+  return runOutcome(sim, scenario).dump();
 }
 
 TEST(Determinism, SameSeedGivesIdenticalSummaryOtherSeedDiffers) {
