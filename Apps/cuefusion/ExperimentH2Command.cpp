@@ -7,6 +7,7 @@
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/BearingTriangulation.h"
 #include "Apps/Common/Command.h"
+#include "Apps/Common/ObstacleWalk.h"
 #include "Apps/Common/PersistentError.h"
 #include "Apps/cuefusion/FusionRig.h"
 #include "Framework/ConfigPaths.h"
@@ -56,8 +57,9 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       .option("trials", "N", "number of trials", "50")
       .option("scenario", "NAME", "config scenario selecting the percept providers")
       .option("obstacle-speed", "MPS",
-              "the obstacle's top speed (a new heading and speed up to this every second; 0: "
-              "it stands still, which isolates Eq. 4 from the obstacle's unobserved motion)",
+              "the obstacle's top speed (a new heading and speed up to this every second, the "
+              "body turning to face the heading at the walk's turn limit; 0: it stands still, "
+              "which isolates Eq. 4 from the obstacle's unobserved motion)",
               "0.15")
       .option("duration-s", "S",
               "length of a trial; frames are scored from 1.5 s on (a longer walk gives Eq. 4 "
@@ -131,15 +133,15 @@ int runExperimentH2(const std::vector<std::string>& argv) {
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
     std::vector<BearingRay> rays;
     for (int cycle = 0; cycle < cycles; ++cycle) {
-      // The obstacle walks randomly: a new heading and speed (<= 0.15 m/s) every second.
+      // The obstacle walks randomly: a new heading and speed (<= 0.15 m/s) every second, its
+      // body turning to face the way it walks.
       if (cycle % 30 == 0) {
         const double heading = 6.2832 * unit(rng);
         const double speed = obstacle_speed_mps * unit(rng);
         velocity = speed * Eigen::Vector2d(std::cos(heading), std::sin(heading));
       }
-      Pose2D pose = rig.obstaclePose(0);
-      pose.translation_m += velocity * sim2d::Simulator::kCycle_s;
-      rig.setObstaclePose(0, pose);
+      rig.setObstaclePose(0, walkObstacle(rig.obstaclePose(0), velocity, sim2d::Simulator::kCycle_s,
+                                          sim2d::WalkLimits{}.max_turn_radps));
       rig.step();
       tracker->update(tracks);
       smoother->update(smoothed);

@@ -2,6 +2,7 @@
 // Operations on Pose2D (plain data in Representations/).
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +15,12 @@ inline double normalizeAngle(double angle_rad) {
   double a = std::remainder(angle_rad, 2.0 * std::numbers::pi);
   if (a <= -std::numbers::pi) a += 2.0 * std::numbers::pi;
   return a;
+}
+
+/// `from_rad` turned towards `to_rad` the short way round, by at most `max_step_rad` (>= 0).
+inline double turnTowards(double from_rad, double to_rad, double max_step_rad) {
+  const double turn = normalizeAngle(to_rad - from_rad);
+  return normalizeAngle(from_rad + std::clamp(turn, -max_step_rad, max_step_rad));
 }
 
 /// a * b: b expressed in a's frame, composed into the parent frame.
