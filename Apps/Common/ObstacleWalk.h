@@ -1,6 +1,6 @@
 // How experiment h2's obstacle walks: it keeps a velocity the experiment draws (a new heading
 // and speed every second) and turns its body towards the way it walks as fast as a NAO turns,
-// so the camera sees its front, sides and back in turn, as of any robot walking about.
+// so the camera sees its front, sides and back in turn, as it sees any robot that walks about.
 #pragma once
 
 #include <Eigen/Core>
