@@ -330,6 +330,33 @@ TEST(ObstacleModel, TwoRobotsTouchingStayTwoTracksUnderTheMergeGate) {
   EXPECT_EQ(touching(0.0), 1U);
 }
 
+TEST(ObstacleModel, TheMergeGateAllowsForWhereOnTheBodyEachDetectionFalls) {
+  // Two sharp VC detections (5 mm, 0.001 rad claimed) 10 cm apart across the bearing at 1.5 m,
+  // head and body, say. Only the merge gate may join them: no track is ever confirmed, so the
+  // occlusion rule is out. With merge_extent_std_m 0.04 they are one robot; without it the
+  // sharp tracks stay two.
+  const auto tracks = [](double merge_extent_std_m) {
+    Harness h;
+    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
+    models[Scheme::vc].distance.coefficients = {0.005};
+    models[Scheme::vc].bearing->coefficients = {0.001};
+    h.model.setErrorModels(models);
+    ObstacleModelParameters p = h.model.parameters();
+    p.confirmed_updates = 1000;
+    p.merge_extent_std_m = merge_extent_std_m;
+    h.model.setParameters(p);
+    const double half = std::asin(0.05 / 1.5);
+    for (int i = 0; i < 30; ++i) {
+      h.color.obstacles.push_back(Harness::seen(1.5, half));
+      h.color.obstacles.push_back(Harness::seen(1.5, -half));
+      h.cycle();
+    }
+    return h.out.obstacles.size();
+  };
+  EXPECT_EQ(tracks(0.04), 1U);
+  EXPECT_EQ(tracks(0.0), 2U);
+}
+
 TEST(ObstacleModel, BadMergeParametersAreNamedAtStart) {
   const ModuleContext context;
   const auto message = [&](double merge_gate, double extent) -> std::string {
