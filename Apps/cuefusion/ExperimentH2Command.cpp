@@ -90,6 +90,8 @@ int runExperimentH2(const std::vector<std::string>& argv) {
   // The head looks to the side of the walking direction, so the robot's own motion gives the
   // bearings parallax (walking straight at an obstacle gives none: Eq. 4 degenerates).
   constexpr double head_yaw_rad = 0.9;
+  // The obstacle turns as fast as the rig's robots may (its simulator runs the default limits).
+  const double obstacle_turn_radps = sim2d::WalkLimits{}.max_turn_radps;
   fusion::MatchLimits limits;
   limits.camera_yaw_rad = head_yaw_rad;
   FusionRig rig(root, choice.config_scenario, choice.source, static_cast<std::uint64_t>(seed), 1,
@@ -141,7 +143,7 @@ int runExperimentH2(const std::vector<std::string>& argv) {
         velocity = speed * Eigen::Vector2d(std::cos(heading), std::sin(heading));
       }
       rig.setObstaclePose(0, walkObstacle(rig.obstaclePose(0), velocity, sim2d::Simulator::kCycle_s,
-                                          sim2d::WalkLimits{}.max_turn_radps));
+                                          obstacle_turn_radps));
       rig.step();
       tracker->update(tracks);
       smoother->update(smoothed);
