@@ -9,6 +9,7 @@
 #include "Apps/Common/Command.h"
 #include "Apps/Common/ObstacleWalk.h"
 #include "Apps/Common/PersistentError.h"
+#include "Apps/Common/TruthCleanedPercept.h"
 #include "Apps/cuefusion/FusionRig.h"
 #include "Framework/ConfigPaths.h"
 #include "Framework/Math/Pose2DMath.h"
@@ -104,6 +105,10 @@ int runExperimentH2(const std::vector<std::string>& argv) {
   std::vector<double> bias_corrected;
   std::vector<double> kalman_only;
   std::vector<double> with;
+  // The reference of a perfect outlier rejector: the tracker on VM's detection of the obstacle
+  // alone, dropped where it is more than this fraction of the distance off (phantoms gone).
+  constexpr double gross_relative_error = 0.4;
+  std::vector<double> with_cleaned;
   // A still obstacle only: every VM bearing of the trial so far, intersected by least squares.
   const bool still = obstacle_speed_mps == 0.0;
   std::vector<double> bearing_only;
@@ -126,12 +131,16 @@ int runExperimentH2(const std::vector<std::string>& argv) {
     ObstacleModelParameters no_cues = params;
     no_cues.temporal_cues = false;
     std::unique_ptr<ObstacleModel> smoother = rig.makeObstacleModel(models, &no_cues);
-    for (auto* m : {tracker.get(), smoother.get()}) {
+    std::unique_ptr<ObstacleModel> cleaned_tracker = rig.makeObstacleModel(models, &params);
+    FeatureObstaclePercept cleaned_features;
+    cleaned_tracker->features.bind(cleaned_features);
+    for (auto* m : {tracker.get(), smoother.get(), cleaned_tracker.get()}) {
       m->sonar.bind(no_sonar);  // VM alone
       m->color.bind(no_color);
     }
     TrackedObstacles tracks;
     TrackedObstacles smoothed;
+    TrackedObstacles cleaned_tracks;
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
     std::vector<BearingRay> rays;
     for (int cycle = 0; cycle < cycles; ++cycle) {
@@ -145,8 +154,16 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       rig.setObstaclePose(0, walkObstacle(rig.obstaclePose(0), velocity, sim2d::Simulator::kCycle_s,
                                           obstacle_turn_radps));
       rig.step();
+      const GroundTruthObstacle* truth = nullptr;
+      for (const auto& o : rig.truth().obstacles)
+        if (o.id == 1) truth = &o;
+      if (truth != nullptr)
+        cleaned_features = cleanedByTruth(rig.features(), *truth, gross_relative_error);
+      else
+        cleaned_features = {};
       tracker->update(tracks);
       smoother->update(smoothed);
+      cleaned_tracker->update(cleaned_tracks);
       // Before the scored frames only the bearings-alone reference needs VM's matches.
       if (cycle < first_scored && !still) continue;
       const fusion::SchemeFrame vm = fusion::matchVision(Scheme::vm, rig.features().obstacles,
@@ -156,9 +173,6 @@ int runExperimentH2(const std::vector<std::string>& argv) {
         rays.push_back(
             {robot.translation_m, robot.rotation_rad + vm.matched.front().measured_bearing_rad});
       if (cycle < first_scored) continue;
-      const GroundTruthObstacle* truth = nullptr;
-      for (const auto& o : rig.truth().obstacles)
-        if (o.id == 1) truth = &o;
       if (truth == nullptr || truth->distance_m < 1.5) continue;
       if (vm.matched.empty()) continue;  // scored where VM detected the obstacle
       const TrackedObstacle* track = trackOf(tracks, *truth);
@@ -173,6 +187,8 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       bias_corrected.push_back(std::abs(measured_error));
       kalman_only.push_back(std::abs(smooth->distance_m - truth->distance_m));
       with.push_back(std::abs(tracked_error));
+      if (const TrackedObstacle* clean = trackOf(cleaned_tracks, *truth))
+        with_cleaned.push_back(std::abs(clean->distance_m - truth->distance_m));
       measured_by_trial[static_cast<std::size_t>(trial)].push_back(measured_error);
       tracked_by_trial[static_cast<std::size_t>(trial)].push_back(tracked_error);
       if (!still) continue;
@@ -189,6 +205,7 @@ int runExperimentH2(const std::vector<std::string>& argv) {
   const fusion::Stat s_with = fusion::stat(with);
   const fusion::Stat s_bias = fusion::stat(bias_corrected);
   const fusion::Stat s_kalman = fusion::stat(kalman_only);
+  const fusion::Stat s_cleaned = fusion::stat(with_cleaned);
   const PersistentError measured_split = splitPersistentError(measured_by_trial);
   const PersistentError tracked_split = splitPersistentError(tracked_by_trial);
   const fusion::Stat s_bearing_only = fusion::stat(bearing_only);
@@ -198,6 +215,10 @@ int runExperimentH2(const std::vector<std::string>& argv) {
         {"with_cm", statJson({s_with.mean * 100, s_with.std * 100, 0})},
         {"bias_corrected_cm", statJson({s_bias.mean * 100, s_bias.std * 100, 0})},
         {"kalman_without_cues_cm", statJson({s_kalman.mean * 100, s_kalman.std * 100, 0})},
+        {"with_truth_cleaned_vm_cm",
+         with_cleaned.empty() ? nlohmann::json(nullptr)
+                              : statJson({s_cleaned.mean * 100, s_cleaned.std * 100, 0})},
+        {"truth_cleaned_scored_frames", with_cleaned.size()},
         {"persistent",
          {{"bias_corrected_measurement", persistentJson(measured_split)},
           {"with", persistentJson(tracked_split)}}},
@@ -231,6 +252,11 @@ int runExperimentH2(const std::vector<std::string>& argv) {
               s_bias.std * 100);
   std::printf("  (Kalman filter, no temporal cues   %6.1f +- %5.1f)\n", s_kalman.mean * 100,
               s_kalman.std * 100);
+  if (!with_cleaned.empty())
+    std::printf(
+        "  (the same on VM cleaned by the truth %6.1f +- %5.1f: the obstacle's detection\n"
+        "   alone, none > %.0f %% off; no phantom or outlier fix gains more)\n",
+        s_cleaned.mean * 100, s_cleaned.std * 100, gross_relative_error * 100);
   std::printf("  reduction: %.1fx (paper %.1fx; target >= 4x)\n", s_without.mean / s_with.mean,
               87.4 / 21.7);
   std::printf("  signed error by trial (cm)     bias rms   mean |bias|   within-trial rms\n");

@@ -32,6 +32,9 @@ TEST(ExperimentH2, JsonHasTheErrorsWithoutAndWithTemporalCues) {
   expectStat(h2["without_cm"], "without_cm");
   expectStat(h2["with_cm"], "with_cm");
   expectStat(h2["kalman_without_cues_cm"], "kalman_without_cues_cm");
+  expectStat(h2["with_truth_cleaned_vm_cm"], "with_truth_cleaned_vm_cm");
+  EXPECT_GT(h2["truth_cleaned_scored_frames"].get<int>(), 0);
+  EXPECT_LE(h2["truth_cleaned_scored_frames"].get<int>(), h2["scored_frames"].get<int>());
   EXPECT_EQ(h2["trials"].get<int>(), 3);
   EXPECT_DOUBLE_EQ(h2["duration_s"].get<double>(), 4.0);
   EXPECT_GT(h2["scored_frames"].get<int>(), 0);
