@@ -254,8 +254,8 @@ int runExperimentH2(const std::vector<std::string>& argv) {
               s_kalman.std * 100);
   if (!with_cleaned.empty())
     std::printf(
-        "  (the same on VM cleaned by the truth %6.1f +- %5.1f: the obstacle's detection\n"
-        "   alone, none > %.0f %% off; no phantom or outlier fix gains more)\n",
+        "  (with, on VM cleaned by the truth  %6.1f +- %5.1f: the obstacle's detection alone,\n"
+        "   none > %.0f %% off; it bounds what fixing phantoms and gross boxes can gain)\n",
         s_cleaned.mean * 100, s_cleaned.std * 100, gross_relative_error * 100);
   std::printf("  reduction: %.1fx (paper %.1fx; target >= 4x)\n", s_without.mean / s_with.mean,
               87.4 / 21.7);
