@@ -357,6 +357,31 @@ TEST(ObstacleModel, TheMergeGateAllowsForWhereOnTheBodyEachDetectionFalls) {
   EXPECT_EQ(tracks(0.0), 2U);
 }
 
+TEST(ObstacleModel, TheMergeGateAllowsForEachTracksExpectedErrorAlongItsBearing) {
+  // A scheme's distance error persists (a biased size in the image): two VC detections of one
+  // robot on one bearing, 0.28 m apart at 1.5 m, repeated until both filters are sharp. With
+  // 5 cm expected error each track may lie that far off along its bearing, so they are one
+  // robot; claiming 1 cm they are two. The occlusion rule is kept out (nothing is confirmed).
+  const auto tracks = [](double claimed_error_m) {
+    Harness h;
+    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
+    models[Scheme::vc].distance.coefficients = {claimed_error_m};
+    models[Scheme::vc].bearing->coefficients = {0.001};
+    h.model.setErrorModels(models);
+    ObstacleModelParameters p = h.model.parameters();
+    p.confirmed_updates = 1000;
+    h.model.setParameters(p);
+    for (int i = 0; i < 30; ++i) {
+      h.color.obstacles.push_back(Harness::seen(1.5, 0.2));
+      h.color.obstacles.push_back(Harness::seen(1.78, 0.2));
+      h.cycle();
+    }
+    return h.out.obstacles.size();
+  };
+  EXPECT_EQ(tracks(0.05), 1U);
+  EXPECT_EQ(tracks(0.01), 2U);
+}
+
 TEST(ObstacleModel, BadMergeParametersAreNamedAtStart) {
   const ModuleContext context;
   const auto message = [&](double merge_gate, double extent) -> std::string {
