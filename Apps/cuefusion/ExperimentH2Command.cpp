@@ -109,6 +109,9 @@ int runExperimentH2(const std::vector<std::string>& argv) {
   // alone, dropped where it is more than this fraction of the distance off (phantoms gone).
   constexpr double gross_relative_error = 0.4;
   std::vector<double> with_cleaned;
+  // And what averaging those detections' distances could give if the obstacle's motion were
+  // known: at each scored frame, the mean of the trial's bias-corrected cleaned errors so far.
+  std::vector<double> known_motion_average;
   // A still obstacle only: every VM bearing of the trial so far, intersected by least squares.
   const bool still = obstacle_speed_mps == 0.0;
   std::vector<double> bearing_only;
@@ -143,6 +146,8 @@ int runExperimentH2(const std::vector<std::string>& argv) {
     TrackedObstacles cleaned_tracks;
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
     std::vector<BearingRay> rays;
+    double cleaned_error_sum = 0.0;
+    int cleaned_errors = 0;
     for (int cycle = 0; cycle < cycles; ++cycle) {
       // The obstacle walks randomly: a new heading and speed (<= 0.15 m/s) every second, its
       // body turning to face the way it walks.
@@ -161,6 +166,11 @@ int runExperimentH2(const std::vector<std::string>& argv) {
         cleaned_features = cleanedByTruth(rig.features(), *truth, gross_relative_error);
       else
         cleaned_features = {};
+      if (truth != nullptr && truth->distance_m >= 1.5 && !cleaned_features.obstacles.empty()) {
+        cleaned_error_sum += cleaned_features.obstacles.front().distance_m -
+                             models[Scheme::vm].distance.offset - truth->distance_m;
+        ++cleaned_errors;
+      }
       tracker->update(tracks);
       smoother->update(smoothed);
       cleaned_tracker->update(cleaned_tracks);
@@ -189,6 +199,8 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       with.push_back(std::abs(tracked_error));
       if (const TrackedObstacle* clean = trackOf(cleaned_tracks, *truth))
         with_cleaned.push_back(std::abs(clean->distance_m - truth->distance_m));
+      if (cleaned_errors > 0)
+        known_motion_average.push_back(std::abs(cleaned_error_sum / cleaned_errors));
       measured_by_trial[static_cast<std::size_t>(trial)].push_back(measured_error);
       tracked_by_trial[static_cast<std::size_t>(trial)].push_back(tracked_error);
       if (!still) continue;
@@ -206,6 +218,7 @@ int runExperimentH2(const std::vector<std::string>& argv) {
   const fusion::Stat s_bias = fusion::stat(bias_corrected);
   const fusion::Stat s_kalman = fusion::stat(kalman_only);
   const fusion::Stat s_cleaned = fusion::stat(with_cleaned);
+  const fusion::Stat s_known_motion = fusion::stat(known_motion_average);
   const PersistentError measured_split = splitPersistentError(measured_by_trial);
   const PersistentError tracked_split = splitPersistentError(tracked_by_trial);
   const fusion::Stat s_bearing_only = fusion::stat(bearing_only);
@@ -219,6 +232,10 @@ int runExperimentH2(const std::vector<std::string>& argv) {
          with_cleaned.empty() ? nlohmann::json(nullptr)
                               : statJson({s_cleaned.mean * 100, s_cleaned.std * 100, 0})},
         {"truth_cleaned_scored_frames", with_cleaned.size()},
+        {"known_motion_average_cm",
+         known_motion_average.empty()
+             ? nlohmann::json(nullptr)
+             : statJson({s_known_motion.mean * 100, s_known_motion.std * 100, 0})},
         {"persistent",
          {{"bias_corrected_measurement", persistentJson(measured_split)},
           {"with", persistentJson(tracked_split)}}},
@@ -257,6 +274,11 @@ int runExperimentH2(const std::vector<std::string>& argv) {
         "  (with, on VM cleaned by the truth  %6.1f +- %5.1f: the obstacle's detection alone,\n"
         "   none > %.0f %% off; it bounds what fixing phantoms and gross boxes can gain)\n",
         s_cleaned.mean * 100, s_cleaned.std * 100, gross_relative_error * 100);
+  if (!known_motion_average.empty())
+    std::printf(
+        "  (their average, the motion known    %6.1f +- %5.1f: the mean of the trial's cleaned,\n"
+        "   bias-corrected VM errors so far; a filter that knew how the obstacle walks)\n",
+        s_known_motion.mean * 100, s_known_motion.std * 100);
   std::printf("  reduction: %.1fx (paper %.1fx; target >= 4x)\n", s_without.mean / s_with.mean,
               87.4 / 21.7);
   std::printf("  signed error by trial (cm)     bias rms   mean |bias|   within-trial rms\n");

@@ -34,6 +34,7 @@ TEST(ExperimentH2, JsonHasTheErrorsWithoutAndWithTemporalCues) {
   expectStat(h2["kalman_without_cues_cm"], "kalman_without_cues_cm");
   expectStat(h2["with_truth_cleaned_vm_cm"], "with_truth_cleaned_vm_cm");
   EXPECT_GT(h2["truth_cleaned_scored_frames"].get<int>(), 0);
+  expectStat(h2["known_motion_average_cm"], "known_motion_average_cm");
   EXPECT_LE(h2["truth_cleaned_scored_frames"].get<int>(), h2["scored_frames"].get<int>());
   EXPECT_EQ(h2["trials"].get<int>(), 3);
   EXPECT_DOUBLE_EQ(h2["duration_s"].get<double>(), 4.0);
