@@ -11,20 +11,15 @@
 #include "Apps/Common/CameraDetectionRates.h"
 #include "Framework/Parameters.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
+#include "Tests/Support/ImageObstacles.h"
 #include "Tests/Support/RunCuefusion.h"
 #include "Tests/Support/TruthObstacles.h"
 
 namespace cuefusion::app {
 namespace {
 
+using test::imageObstacleAt;
 using test::truthRobotAt;
-
-ImageObstacle perceptAt(double distance_m, double bearing_rad) {
-  ImageObstacle p;
-  p.distance_m = distance_m;
-  p.bearing_rad = bearing_rad;
-  return p;
-}
 
 TEST(CameraDetectionRates, ARobotInViewIsFoundByAPerceptNearItInBearingAndDistance) {
   CameraRateTally tally({0.5, 1.0, 2.0}, {});
@@ -33,7 +28,7 @@ TEST(CameraDetectionRates, ARobotInViewIsFoundByAPerceptNearItInBearingAndDistan
   truth.obstacles = {truthRobotAt(1, 1.5, 0.1),
                      truthRobotAt(2, 0.7, 1.0)};  // robot 2: outside the view
   // VC 10 % short and 0.05 rad off: found; VM 40 % short: not this robot.
-  tally.add(truth, 0.0, {perceptAt(1.35, 0.15)}, {perceptAt(0.9, 0.1)});
+  tally.add(truth, 0.0, {imageObstacleAt(1.35, 0.15)}, {imageObstacleAt(0.9, 0.1)});
   const CameraRateCell& far = tally.cell(1, false);
   EXPECT_EQ(far.robots, 1);
   EXPECT_EQ(far.detected[0], 1);
@@ -44,11 +39,11 @@ TEST(CameraDetectionRates, ARobotInViewIsFoundByAPerceptNearItInBearingAndDistan
   EXPECT_EQ(tally.unmatchedPercepts(0), 0);
   EXPECT_EQ(tally.unmatchedPercepts(1), 1);  // VM's percept matched no robot: a phantom
   // Turning the head to robot 2 brings it into view; a percept 0.2 rad off does not count.
-  tally.add(truth, 1.0, {}, {perceptAt(0.7, 1.2)});
+  tally.add(truth, 1.0, {}, {imageObstacleAt(0.7, 1.2)});
   EXPECT_EQ(tally.cell(0, false).robots, 1);
   EXPECT_EQ(tally.cell(0, false).detected[1], 0);
   // Near robots keep a 0.2 m distance gate: 0.55 m for a robot 0.7 m away is found.
-  tally.add(truth, 1.0, {}, {perceptAt(0.55, 1.0)});
+  tally.add(truth, 1.0, {}, {imageObstacleAt(0.55, 1.0)});
   EXPECT_EQ(tally.cell(0, false).detected[1], 1);
 }
 
@@ -60,7 +55,7 @@ TEST(CameraDetectionRates, ARobotBehindANearerOneIsCountedAsHidden) {
   GroundTruthObstacle box = truthRobotAt(3, 2.5, -0.3);
   box.is_robot = false;  // boxes are not robots to be found
   truth.obstacles.push_back(box);
-  tally.add(truth, 0.0, {perceptAt(2.1, 0.05)}, {});
+  tally.add(truth, 0.0, {imageObstacleAt(2.1, 0.05)}, {});
   EXPECT_EQ(tally.cell(0, false).robots, 1);
   EXPECT_EQ(tally.cell(1, true).robots, 1);
   EXPECT_EQ(tally.cell(1, true).detected[0], 1);
@@ -76,8 +71,8 @@ TEST(CameraDetectionRates, TalliesMergeBinByBinAndBinsMustAscend) {
   GroundTruth truth;
   truth.valid = true;
   truth.obstacles = {truthRobotAt(1, 1.5, 0.0)};
-  a.add(truth, 0.0, {perceptAt(1.5, 0.0)}, {});
-  b.add(truth, 0.0, {}, {perceptAt(1.5, 0.0)});
+  a.add(truth, 0.0, {imageObstacleAt(1.5, 0.0)}, {});
+  b.add(truth, 0.0, {}, {imageObstacleAt(1.5, 0.0)});
   a.merge(b);
   EXPECT_EQ(a.cell(1, false).robots, 2);
   EXPECT_EQ(a.cell(1, false).detected[0], 1);

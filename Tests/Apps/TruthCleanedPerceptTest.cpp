@@ -3,27 +3,22 @@
 #include <gtest/gtest.h>
 
 #include "Apps/Common/TruthCleanedPercept.h"
+#include "Tests/Support/ImageObstacles.h"
+#include "Tests/Support/TruthObstacles.h"
 
 namespace cuefusion::app {
 namespace {
 
-ImageObstacle box(double distance_m, double bearing_rad) {
-  ImageObstacle o;
-  o.distance_m = distance_m;
-  o.bearing_rad = bearing_rad;
-  return o;
-}
+using test::imageObstacleAt;
 
 GroundTruthObstacle truthAt(double distance_m, double bearing_rad) {
-  GroundTruthObstacle t;
-  t.distance_m = distance_m;
-  t.bearing_rad = bearing_rad;
-  return t;
+  return test::truthRobotAt(1, distance_m, bearing_rad);
 }
 
 TEST(TruthCleanedPercept, KeepsOnlyTheDetectionNearestInBearingToTheTruth) {
   FeatureObstaclePercept percept;
-  percept.obstacles = {box(2.0, 0.40), box(3.1, 0.91), box(1.2, 0.60)};
+  percept.obstacles = {imageObstacleAt(2.0, 0.40), imageObstacleAt(3.1, 0.91),
+                       imageObstacleAt(1.2, 0.60)};
   percept.features = 40;
   percept.obstacle_matches = 7;
   percept.image_processed = true;
@@ -37,14 +32,14 @@ TEST(TruthCleanedPercept, KeepsOnlyTheDetectionNearestInBearingToTheTruth) {
 
 TEST(TruthCleanedPercept, DropsTheTrueObstaclesDetectionWhenItsDistanceIsGross) {
   FeatureObstaclePercept percept;
-  percept.obstacles = {box(1.7, 0.90)};  // 43 % short of 3.0 m
+  percept.obstacles = {imageObstacleAt(1.7, 0.90)};  // 43 % short of 3.0 m
   EXPECT_TRUE(cleanedByTruth(percept, truthAt(3.0, 0.90), 0.4).obstacles.empty());
   EXPECT_EQ(cleanedByTruth(percept, truthAt(3.0, 0.90), 0.5).obstacles.size(), 1U);
 }
 
 TEST(TruthCleanedPercept, NearestInBearingAcrossPi) {
   FeatureObstaclePercept percept;
-  percept.obstacles = {box(2.0, -3.10), box(2.0, 2.80)};
+  percept.obstacles = {imageObstacleAt(2.0, -3.10), imageObstacleAt(2.0, 2.80)};
   const FeatureObstaclePercept cleaned = cleanedByTruth(percept, truthAt(2.0, 3.12), 0.4);
   ASSERT_EQ(cleaned.obstacles.size(), 1U);
   EXPECT_DOUBLE_EQ(cleaned.obstacles[0].bearing_rad, -3.10);
