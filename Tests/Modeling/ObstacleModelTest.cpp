@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "Framework/Math/Pose2DMath.h"
 #include "Modules/Modeling/ObstacleModel/ObstacleModel.h"
@@ -330,56 +331,46 @@ TEST(ObstacleModel, TwoRobotsTouchingStayTwoTracksUnderTheMergeGate) {
   EXPECT_EQ(touching(0.0), 1U);
 }
 
+/// Tracks left after 30 cycles of two VC detections (distance, bearing) each, VC claiming
+/// claimed_error_m and 0.001 rad. No track is ever confirmed, so only the merge gate (with
+/// merge_extent_std_m) may join them: the occlusion rule is out.
+std::size_t tracksOfTwoVcDetections(double claimed_error_m, double merge_extent_std_m,
+                                    const std::pair<double, double>& first,
+                                    const std::pair<double, double>& second) {
+  Harness h;
+  SchemeErrorModels models = SchemeErrorModels::paperDefaults();
+  models[Scheme::vc].distance.coefficients = {claimed_error_m};
+  models[Scheme::vc].bearing->coefficients = {0.001};
+  h.model.setErrorModels(models);
+  ObstacleModelParameters p = h.model.parameters();
+  p.confirmed_updates = 1000;
+  p.merge_extent_std_m = merge_extent_std_m;
+  h.model.setParameters(p);
+  for (int i = 0; i < 30; ++i) {
+    h.color.obstacles.push_back(Harness::seen(first.first, first.second));
+    h.color.obstacles.push_back(Harness::seen(second.first, second.second));
+    h.cycle();
+  }
+  return h.out.obstacles.size();
+}
+
 TEST(ObstacleModel, TheMergeGateAllowsForWhereOnTheBodyEachDetectionFalls) {
-  // Two sharp VC detections (5 mm, 0.001 rad claimed) 10 cm apart across the bearing at 1.5 m,
-  // head and body, say. Only the merge gate may join them: no track is ever confirmed, so the
-  // occlusion rule is out. With merge_extent_std_m 0.04 they are one robot; without it the
-  // sharp tracks stay two.
-  const auto tracks = [](double merge_extent_std_m) {
-    Harness h;
-    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
-    models[Scheme::vc].distance.coefficients = {0.005};
-    models[Scheme::vc].bearing->coefficients = {0.001};
-    h.model.setErrorModels(models);
-    ObstacleModelParameters p = h.model.parameters();
-    p.confirmed_updates = 1000;
-    p.merge_extent_std_m = merge_extent_std_m;
-    h.model.setParameters(p);
-    const double half = std::asin(0.05 / 1.5);
-    for (int i = 0; i < 30; ++i) {
-      h.color.obstacles.push_back(Harness::seen(1.5, half));
-      h.color.obstacles.push_back(Harness::seen(1.5, -half));
-      h.cycle();
-    }
-    return h.out.obstacles.size();
-  };
-  EXPECT_EQ(tracks(0.04), 1U);
-  EXPECT_EQ(tracks(0.0), 2U);
+  // Two sharp VC detections (5 mm claimed) 10 cm apart across the bearing at 1.5 m, head and
+  // body, say. With merge_extent_std_m 0.04 they are one robot; without it the sharp tracks
+  // stay two.
+  const double half = std::asin(0.05 / 1.5);
+  EXPECT_EQ(tracksOfTwoVcDetections(0.005, 0.04, {1.5, half}, {1.5, -half}), 1U);
+  EXPECT_EQ(tracksOfTwoVcDetections(0.005, 0.0, {1.5, half}, {1.5, -half}), 2U);
 }
 
 TEST(ObstacleModel, TheMergeGateAllowsForEachTracksExpectedErrorAlongItsBearing) {
   // A scheme's distance error persists (a biased size in the image): two VC detections of one
   // robot on one bearing, 0.28 m apart at 1.5 m, repeated until both filters are sharp. With
   // 5 cm expected error each track may lie that far off along its bearing, so they are one
-  // robot; claiming 1 cm they are two. The occlusion rule is kept out (nothing is confirmed).
-  const auto tracks = [](double claimed_error_m) {
-    Harness h;
-    SchemeErrorModels models = SchemeErrorModels::paperDefaults();
-    models[Scheme::vc].distance.coefficients = {claimed_error_m};
-    models[Scheme::vc].bearing->coefficients = {0.001};
-    h.model.setErrorModels(models);
-    ObstacleModelParameters p = h.model.parameters();
-    p.confirmed_updates = 1000;
-    h.model.setParameters(p);
-    for (int i = 0; i < 30; ++i) {
-      h.color.obstacles.push_back(Harness::seen(1.5, 0.2));
-      h.color.obstacles.push_back(Harness::seen(1.78, 0.2));
-      h.cycle();
-    }
-    return h.out.obstacles.size();
-  };
-  EXPECT_EQ(tracks(0.05), 1U);
-  EXPECT_EQ(tracks(0.01), 2U);
+  // robot; claiming 1 cm they are two.
+  const double extent = ObstacleModelParameters{}.merge_extent_std_m;
+  EXPECT_EQ(tracksOfTwoVcDetections(0.05, extent, {1.5, 0.2}, {1.78, 0.2}), 1U);
+  EXPECT_EQ(tracksOfTwoVcDetections(0.01, extent, {1.5, 0.2}, {1.78, 0.2}), 2U);
 }
 
 TEST(ObstacleModel, BadMergeParametersAreNamedAtStart) {
