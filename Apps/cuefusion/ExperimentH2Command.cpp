@@ -34,7 +34,11 @@ const TrackedObstacle* trackOf(const TrackedObstacles& tracks, const GroundTruth
   return best;
 }
 
-nlohmann::json statJson(const fusion::Stat& s) { return {{"mean", s.mean}, {"std", s.std}}; }
+/// A statistic of errors in metres as {"mean", "std"} in cm; null where nothing was scored.
+nlohmann::json centimetresJson(const fusion::Stat& s) {
+  if (s.n == 0) return nullptr;
+  return {{"mean", s.mean * 100}, {"std", s.std * 100}};
+}
 
 nlohmann::json persistentJson(const PersistentError& e) {
   return {{"trial_bias_rms_cm", e.between_rms * 100},
@@ -87,7 +91,8 @@ int runExperimentH2(const std::vector<std::string>& argv) {
 
   constexpr double walk_mps = 0.2;
   const int cycles = static_cast<int>(std::lround(duration_s / sim2d::Simulator::kCycle_s));
-  constexpr int first_scored = 45;  // after 1.5 s: the tracker has seen a baseline
+  constexpr int first_scored = 45;               // after 1.5 s: the tracker has seen a baseline
+  constexpr double min_scored_distance_m = 1.5;  // beyond the sonar's range, as in the paper
   // The head looks to the side of the walking direction, so the robot's own motion gives the
   // bearings parallax (walking straight at an obstacle gives none: Eq. 4 degenerates).
   constexpr double head_yaw_rad = 0.9;
@@ -166,7 +171,8 @@ int runExperimentH2(const std::vector<std::string>& argv) {
         cleaned_features = cleanedByTruth(rig.features(), *truth, gross_relative_error);
       else
         cleaned_features = {};
-      if (truth != nullptr && truth->distance_m >= 1.5 && !cleaned_features.obstacles.empty()) {
+      if (truth != nullptr && truth->distance_m >= min_scored_distance_m &&
+          !cleaned_features.obstacles.empty()) {
         cleaned_error_sum += cleaned_features.obstacles.front().distance_m -
                              models[Scheme::vm].distance.offset - truth->distance_m;
         ++cleaned_errors;
@@ -183,7 +189,7 @@ int runExperimentH2(const std::vector<std::string>& argv) {
         rays.push_back(
             {robot.translation_m, robot.rotation_rad + vm.matched.front().measured_bearing_rad});
       if (cycle < first_scored) continue;
-      if (truth == nullptr || truth->distance_m < 1.5) continue;
+      if (truth == nullptr || truth->distance_m < min_scored_distance_m) continue;
       if (vm.matched.empty()) continue;  // scored where VM detected the obstacle
       const TrackedObstacle* track = trackOf(tracks, *truth);
       const TrackedObstacle* smooth = trackOf(smoothed, *truth);
@@ -223,33 +229,25 @@ int runExperimentH2(const std::vector<std::string>& argv) {
   const PersistentError tracked_split = splitPersistentError(tracked_by_trial);
   const fusion::Stat s_bearing_only = fusion::stat(bearing_only);
   if (args.has("json")) {
-    nlohmann::json j{
-        {"without_cm", statJson({s_without.mean * 100, s_without.std * 100, 0})},
-        {"with_cm", statJson({s_with.mean * 100, s_with.std * 100, 0})},
-        {"bias_corrected_cm", statJson({s_bias.mean * 100, s_bias.std * 100, 0})},
-        {"kalman_without_cues_cm", statJson({s_kalman.mean * 100, s_kalman.std * 100, 0})},
-        {"with_truth_cleaned_vm_cm",
-         with_cleaned.empty() ? nlohmann::json(nullptr)
-                              : statJson({s_cleaned.mean * 100, s_cleaned.std * 100, 0})},
-        {"truth_cleaned_scored_frames", with_cleaned.size()},
-        {"known_motion_average_cm",
-         known_motion_average.empty()
-             ? nlohmann::json(nullptr)
-             : statJson({s_known_motion.mean * 100, s_known_motion.std * 100, 0})},
-        {"persistent",
-         {{"bias_corrected_measurement", persistentJson(measured_split)},
-          {"with", persistentJson(tracked_split)}}},
-        {"bearing_only_cm",
-         bearing_only.empty() ? nlohmann::json(nullptr)
-                              : statJson({s_bearing_only.mean * 100, s_bearing_only.std * 100, 0})},
-        {"bearing_only_degenerate_frames", bearing_only_degenerate},
-        {"scored_frames", with.size()},
-        {"trials", trials},
-        {"seed", seed},
-        {"obstacle_speed_mps", obstacle_speed_mps},
-        {"duration_s", duration_s},
-        {"config_scenario", choice.config_scenario},
-        {"oracle_fallback", choice.fallback_reason}};
+    nlohmann::json j{{"without_cm", centimetresJson(s_without)},
+                     {"with_cm", centimetresJson(s_with)},
+                     {"bias_corrected_cm", centimetresJson(s_bias)},
+                     {"kalman_without_cues_cm", centimetresJson(s_kalman)},
+                     {"with_truth_cleaned_vm_cm", centimetresJson(s_cleaned)},
+                     {"truth_cleaned_scored_frames", with_cleaned.size()},
+                     {"known_motion_average_cm", centimetresJson(s_known_motion)},
+                     {"persistent",
+                      {{"bias_corrected_measurement", persistentJson(measured_split)},
+                       {"with", persistentJson(tracked_split)}}},
+                     {"bearing_only_cm", centimetresJson(s_bearing_only)},
+                     {"bearing_only_degenerate_frames", bearing_only_degenerate},
+                     {"scored_frames", with.size()},
+                     {"trials", trials},
+                     {"seed", seed},
+                     {"obstacle_speed_mps", obstacle_speed_mps},
+                     {"duration_s", duration_s},
+                     {"config_scenario", choice.config_scenario},
+                     {"oracle_fallback", choice.fallback_reason}};
     std::cout << j.dump(2) << "\n";
     return 0;
   }
