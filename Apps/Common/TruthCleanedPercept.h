@@ -9,8 +9,9 @@
 namespace cuefusion::app {
 
 /// The percept with only the detection nearest in bearing to `truth`, and only if its distance
-/// is within max_relative_error of the true distance; the frame's counts are kept.
+/// is within max_relative_error of the true distance; none without a truth. The frame's counts
+/// are kept (the camera looked: tracks in view were missed).
 FeatureObstaclePercept cleanedByTruth(const FeatureObstaclePercept& percept,
-                                      const GroundTruthObstacle& truth, double max_relative_error);
+                                      const GroundTruthObstacle* truth, double max_relative_error);
 
 }  // namespace cuefusion::app

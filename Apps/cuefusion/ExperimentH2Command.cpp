@@ -167,10 +167,7 @@ int runExperimentH2(const std::vector<std::string>& argv) {
       const GroundTruthObstacle* truth = nullptr;
       for (const auto& o : rig.truth().obstacles)
         if (o.id == 1) truth = &o;
-      if (truth != nullptr)
-        cleaned_features = cleanedByTruth(rig.features(), *truth, gross_relative_error);
-      else
-        cleaned_features = {};
+      cleaned_features = cleanedByTruth(rig.features(), truth, gross_relative_error);
       if (truth != nullptr && truth->distance_m >= min_scored_distance_m &&
           !cleaned_features.obstacles.empty()) {
         cleaned_error_sum += cleaned_features.obstacles.front().distance_m -
