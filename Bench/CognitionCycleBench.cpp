@@ -75,7 +75,7 @@ void BM_OpenCvFullSiftSameFrame(benchmark::State& state) {
   const CapturedCycle captured = captureCrossingCycle();
   const cuefusion_msgs::FrameInputs& inputs = captured.inputs;
   const cv::Mat bgr(inputs.image_height, inputs.image_width, CV_8UC3,
-                    const_cast<std::uint8_t*>(inputs.image_bgr.data()));
+                    const_cast<std::uint8_t*>(inputs.image_data.data()));
   cv::Mat grey;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
   const cv::Ptr<cv::SIFT> sift = cv::SIFT::create();

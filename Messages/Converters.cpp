@@ -1,5 +1,7 @@
 #include "Messages/Converters.h"
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "Representations/Infrastructure/CameraImage.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Infrastructure/FrameInfo.h"
@@ -8,10 +10,35 @@
 #include "Representations/Infrastructure/SonarData.h"
 #include "Representations/Motion/HeadRequest.h"
 #include "Representations/Motion/WalkRequest.h"
+#include "Representations/Sim2D/GroundTruth.h"
 
 namespace cuefusion {
 
-cuefusion_msgs::FrameInputs makeFrameInputs(int robot_id, Blackboard& blackboard) {
+namespace {
+constexpr const char* kPngFormat = "png";
+
+/// The message's image, or an empty one when it does not decode to its stated size.
+cv::Mat decodedImage(const cuefusion_msgs::FrameInputs& m) {
+  if (m.image_size <= 0 || m.image_width <= 0 || m.image_height <= 0) return {};
+  cv::Mat bgr;
+  if (m.image_format.empty()) {
+    const auto expected =
+        static_cast<std::size_t>(m.image_width) * static_cast<std::size_t>(m.image_height) * 3U;
+    if (m.image_data.size() != expected) return {};
+    bgr = cv::Mat(m.image_height, m.image_width, CV_8UC3);
+    std::copy(m.image_data.begin(), m.image_data.end(), bgr.data);
+  } else if (m.image_format == kPngFormat) {
+    bgr = cv::imdecode(m.image_data, cv::IMREAD_COLOR);
+  }
+  if (bgr.empty() || bgr.type() != CV_8UC3 || bgr.cols != m.image_width ||
+      bgr.rows != m.image_height)
+    return {};
+  return bgr;
+}
+}  // namespace
+
+cuefusion_msgs::FrameInputs makeFrameInputs(int robot_id, Blackboard& blackboard,
+                                            ImageFormat format) {
   cuefusion_msgs::FrameInputs m{};
   const auto& frame = blackboard.get<FrameInfo>();
   const auto& image = blackboard.get<CameraImage>();
@@ -33,9 +60,15 @@ cuefusion_msgs::FrameInputs makeFrameInputs(int robot_id, Blackboard& blackboard
     const cv::Mat continuous = image.bgr.isContinuous() ? image.bgr : image.bgr.clone();
     m.image_width = continuous.cols;
     m.image_height = continuous.rows;
-    m.image_bgr.assign(continuous.data, continuous.data + continuous.total() * 3);
+    if (format == ImageFormat::png) {
+      // Level 1: the rendered images' flat colours compress well even at the fastest level.
+      cv::imencode(".png", continuous, m.image_data, {cv::IMWRITE_PNG_COMPRESSION, 1});
+      m.image_format = kPngFormat;
+    } else {
+      m.image_data.assign(continuous.data, continuous.data + continuous.total() * 3);
+    }
   }
-  m.image_size = static_cast<int32_t>(m.image_bgr.size());
+  m.image_size = static_cast<int32_t>(m.image_data.size());
   m.head_yaw_rad = joints.head_yaw_rad;
   m.head_pitch_rad = joints.head_pitch_rad;
   m.sonar_left_m = sonar.left_distance_m;
@@ -60,17 +93,8 @@ bool applyFrameInputs(const cuefusion_msgs::FrameInputs& m, Blackboard& blackboa
   info.cy_px = m.cy_px;
   auto& image = blackboard.get<CameraImage>();
   image.time_s = m.image_time_s;
-  bool ok = true;
-  const auto expected = static_cast<std::size_t>(m.image_width) *
-                        static_cast<std::size_t>(m.image_height) * 3U;
-  if (m.image_size > 0 && m.image_width > 0 && m.image_height > 0 &&
-      m.image_bgr.size() == expected) {
-    image.bgr = cv::Mat(m.image_height, m.image_width, CV_8UC3);
-    std::copy(m.image_bgr.begin(), m.image_bgr.end(), image.bgr.data);
-  } else {
-    ok = m.image_size == 0;
-    image.bgr = cv::Mat();
-  }
+  image.bgr = decodedImage(m);
+  const bool ok = !image.bgr.empty() || m.image_size == 0;
   auto& joints = blackboard.get<JointAngles>();
   joints.head_yaw_rad = m.head_yaw_rad;
   joints.head_pitch_rad = m.head_pitch_rad;
@@ -106,6 +130,62 @@ void applyWalkCommand(const cuefusion_msgs::WalkCommand& m, Blackboard& blackboa
   auto& head = blackboard.get<HeadRequest>();
   head.yaw_rad = m.head_yaw_rad;
   head.pitch_rad = m.head_pitch_rad;
+}
+
+cuefusion_msgs::SimTruth makeSimTruth(int robot_id, Blackboard& blackboard) {
+  const auto& truth = blackboard.get<GroundTruth>();
+  cuefusion_msgs::SimTruth m{};
+  m.robot_id = robot_id;
+  m.cycle = blackboard.get<FrameInfo>().cycle;
+  m.valid = truth.valid;
+  m.robot_x_m = truth.robot_pose.translation_m.x();
+  m.robot_y_m = truth.robot_pose.translation_m.y();
+  m.robot_theta_rad = truth.robot_pose.rotation_rad;
+  for (const auto& o : truth.obstacles) {
+    cuefusion_msgs::SimTruthObstacle e{};
+    e.id = o.id;
+    e.is_robot = o.is_robot;
+    e.x_m = o.position_m.x();
+    e.y_m = o.position_m.y();
+    e.vx_mps = o.velocity_mps.x();
+    e.vy_mps = o.velocity_mps.y();
+    e.radius_m = o.radius_m;
+    e.distance_m = o.distance_m;
+    e.bearing_rad = o.bearing_rad;
+    e.in_view = o.in_view;
+    e.box_x_px = o.box_x_px;
+    e.box_y_px = o.box_y_px;
+    e.box_width_px = o.box_width_px;
+    e.box_height_px = o.box_height_px;
+    e.visible_fraction = o.visible_fraction;
+    m.obstacles.push_back(e);
+  }
+  m.obstacle_count = static_cast<int32_t>(m.obstacles.size());
+  return m;
+}
+
+void applySimTruth(const cuefusion_msgs::SimTruth& m, Blackboard& blackboard) {
+  auto& truth = blackboard.get<GroundTruth>();
+  truth.valid = m.valid;
+  truth.robot_pose = {{m.robot_x_m, m.robot_y_m}, m.robot_theta_rad};
+  truth.obstacles.clear();
+  for (const auto& e : m.obstacles) {
+    GroundTruthObstacle o;
+    o.id = e.id;
+    o.is_robot = e.is_robot;
+    o.position_m = {e.x_m, e.y_m};
+    o.velocity_mps = {e.vx_mps, e.vy_mps};
+    o.radius_m = e.radius_m;
+    o.distance_m = e.distance_m;
+    o.bearing_rad = e.bearing_rad;
+    o.in_view = e.in_view;
+    o.box_x_px = e.box_x_px;
+    o.box_y_px = e.box_y_px;
+    o.box_width_px = e.box_width_px;
+    o.box_height_px = e.box_height_px;
+    o.visible_fraction = e.visible_fraction;
+    truth.obstacles.push_back(o);
+  }
 }
 
 }  // namespace cuefusion

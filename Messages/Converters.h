@@ -2,19 +2,31 @@
 // Conversions between a robot's boundary representations and their LCM messages.
 
 #include <cuefusion_msgs/FrameInputs.hpp>
+#include <cuefusion_msgs/SimTruth.hpp>
 #include <cuefusion_msgs/WalkCommand.hpp>
 
 #include "Framework/Blackboard.h"
 
 namespace cuefusion {
 
+/// How FrameInputs carries the image: raw BGR (process boundary) or PNG (logs, lossless).
+enum class ImageFormat { raw, png };
+
 /// The cycle's sensor inputs (FrameInfo, CameraImage, CameraInfo, JointAngles, SonarData,
 /// OdometryData) read from a blackboard.
-cuefusion_msgs::FrameInputs makeFrameInputs(int robot_id, Blackboard& blackboard);
+cuefusion_msgs::FrameInputs makeFrameInputs(int robot_id, Blackboard& blackboard,
+                                            ImageFormat format = ImageFormat::raw);
 
 /// Writes a FrameInputs message into a blackboard's boundary representations. A message whose
-/// image size does not match its width and height gets an empty image (and returns false).
+/// image does not decode, or does not match its width and height, or has an unknown
+/// image_format, gets an empty image (and returns false); the rest still arrives.
 bool applyFrameInputs(const cuefusion_msgs::FrameInputs& message, Blackboard& blackboard);
+
+/// The simulator's truth on a blackboard (GroundTruth) as a message.
+cuefusion_msgs::SimTruth makeSimTruth(int robot_id, Blackboard& blackboard);
+
+/// Writes a SimTruth message into the blackboard's GroundTruth.
+void applySimTruth(const cuefusion_msgs::SimTruth& message, Blackboard& blackboard);
 
 /// The cycle's motion output (WalkRequest, HeadRequest) read from a blackboard.
 cuefusion_msgs::WalkCommand makeWalkCommand(int robot_id, Blackboard& blackboard);

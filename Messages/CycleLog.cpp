@@ -1,11 +1,13 @@
 #include "Messages/CycleLog.h"
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "Framework/Error.h"
 #include "Messages/Converters.h"
 #include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Sim2D/GroundTruth.h"
 
 namespace cuefusion {
 
@@ -14,6 +16,7 @@ std::string walkChannel(int robot_id) { return "CUEFUSION_WALK_" + std::to_strin
 std::string parametersChannel(int robot_id) {
   return "CUEFUSION_PARAMETERS_" + std::to_string(robot_id);
 }
+std::string truthChannel(int robot_id) { return "CUEFUSION_TRUTH_" + std::to_string(robot_id); }
 
 CycleLogWriter::CycleLogWriter(const std::string& path)
     : file_(std::make_unique<lcm::LogFile>(path, "w")), path_(path) {
@@ -45,8 +48,10 @@ void CycleLogWriter::writeParameters(int robot_id, const Cognition& cognition, d
 }
 
 void CycleLogWriter::writeInputs(int robot_id, Blackboard& blackboard) {
-  write(inputsChannel(robot_id), makeFrameInputs(robot_id, blackboard),
-        blackboard.get<FrameInfo>().time_s);
+  const double time_s = blackboard.get<FrameInfo>().time_s;
+  if (blackboard.get<GroundTruth>().valid)
+    write(truthChannel(robot_id), makeSimTruth(robot_id, blackboard), time_s);
+  write(inputsChannel(robot_id), makeFrameInputs(robot_id, blackboard, ImageFormat::png), time_s);
 }
 
 void CycleLogWriter::writeOutputs(int robot_id, Blackboard& blackboard) {
@@ -70,6 +75,8 @@ std::optional<CycleLogEvent> decode(const lcm::LogEvent& event) {
 
 std::optional<CycleLogEvent> CycleLogReader::next() {
   while (const lcm::LogEvent* event = file_->readNextEvent()) {
+    ++events_;
+    end_of_last_event_ = std::ftell(file_->getFilePtr());
     std::optional<CycleLogEvent> decoded;
     const std::string& channel = event->channel;
     if (channel.rfind("CUEFUSION_INPUTS_", 0) == 0) {
@@ -78,12 +85,17 @@ std::optional<CycleLogEvent> CycleLogReader::next() {
       decoded = decode<cuefusion_msgs::WalkCommand>(*event);
     } else if (channel.rfind("CUEFUSION_PARAMETERS_", 0) == 0) {
       decoded = decode<cuefusion_msgs::ModuleParameters>(*event);
+    } else if (channel.rfind("CUEFUSION_TRUTH_", 0) == 0) {
+      decoded = decode<cuefusion_msgs::SimTruth>(*event);
     } else {
       continue;
     }
     if (decoded) return decoded;
     ++undecodable_;
   }
+  // LCM stops at the first incomplete or unsynchronised event; what follows is not read.
+  FILE* f = file_->getFilePtr();
+  if (std::fseek(f, 0, SEEK_END) == 0) trailing_bytes_ = std::ftell(f) - end_of_last_event_;
   return std::nullopt;
 }
 

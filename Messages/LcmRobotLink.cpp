@@ -15,8 +15,7 @@ LcmRobotServer::LcmRobotServer(lcm::LCM& lcm, Cognition& cognition, int robot_id
 
 LcmRobotServer::~LcmRobotServer() { lcm_unsubscribe(lcm_.getUnderlyingLCM(), subscription_); }
 
-void LcmRobotServer::onInputs(const lcm_recv_buf_t* buffer, const char* /*channel*/,
-                              void* self) {
+void LcmRobotServer::onInputs(const lcm_recv_buf_t* buffer, const char* /*channel*/, void* self) {
   auto& server = *static_cast<LcmRobotServer*>(self);
   cuefusion_msgs::FrameInputs message;
   if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) {

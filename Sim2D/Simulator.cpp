@@ -257,7 +257,9 @@ void Simulator::think() {
       if (out.teleport) setRobotPose(r->settings.id, *out.teleport);
     }
     if (r->cognition) {
+      if (observer_ != nullptr) observer_->inputsReady(r->settings.id, *r->cognition);
       r->cognition->runCycle();
+      if (observer_ != nullptr) observer_->cycleRan(r->settings.id, *r->cognition);
       if (!r->controller) {
         r->walk_request = r->cognition->blackboard().get<WalkRequest>();
         r->head_request = r->cognition->blackboard().get<HeadRequest>();

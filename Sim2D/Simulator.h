@@ -34,6 +34,16 @@ struct SimulatorOptions {
 class RobotSim;
 class CameraRenderer;
 
+/// Sees each robot's cognition at the sensor boundary every cycle (a cycle log, say).
+class CognitionObserver {
+ public:
+  virtual ~CognitionObserver() = default;
+  /// The cycle's inputs are on the blackboard; the cognition has not run yet.
+  virtual void inputsReady(int robot_id, Cognition& cognition) = 0;
+  /// The cognition ran; its outputs (WalkRequest, HeadRequest) are on the blackboard.
+  virtual void cycleRan(int robot_id, Cognition& cognition) = 0;
+};
+
 /// A running scenario. Deterministic: the same settings and options give the same run.
 class Simulator {
  public:
@@ -68,6 +78,8 @@ class Simulator {
   [[nodiscard]] double headPitch(int id) const;
   /// The robot's cognition instance, or nullptr.
   [[nodiscard]] Cognition* cognition(int id) const;
+  /// From the next cycle on, `observer` (not owned; nullptr: none) sees every cognition's cycle.
+  void observeCognitions(CognitionObserver* observer) { observer_ = observer; }
   [[nodiscard]] Pose2D odometry(int id) const;
   /// The last sonar readings of a robot with a cognition (measured each cycle).
   [[nodiscard]] SonarData lastSonar(int id) const;
@@ -112,6 +124,7 @@ class Simulator {
   std::vector<RobotRecord> records_;
   std::unique_ptr<CameraRenderer> renderer_;
   std::vector<int> frame_requests_;
+  CognitionObserver* observer_ = nullptr;
   std::int64_t cycle_ = 0;
   std::int64_t steps_ = 0;
   std::size_t contacts_seen_ = 0;

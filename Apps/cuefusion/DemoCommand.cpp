@@ -9,11 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <sstream>
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/CognitionTrace.h"
 #include "Apps/Common/Command.h"
+#include "Apps/Common/CycleLogObserver.h"
 #include "Framework/Math/Pose2DMath.h"
 #include "Representations/Modeling/TrackedObstacles.h"
 #include "Representations/Perception/ColorObstaclePercept.h"
@@ -81,6 +83,7 @@ int runDemo(const std::vector<std::string>& argv) {
       .option("duration", "S", "override the scenario's duration in seconds")
       .option("out", "DIR", "output directory", "demo")
       .option("frames", "K", "save every K-th camera frame of robot 0", "30")
+      .option("log", "FILE", "also write a cycle log (LCM log file) for `cuefusion replay`")
       .flag("trace",
             "robot 0's pose, walk request, tracks, percepts and nearby truth every 0.1 s "
             "(stderr)");
@@ -102,6 +105,8 @@ int runDemo(const std::vector<std::string>& argv) {
 
   const auto begin = std::chrono::steady_clock::now();
   sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
+  std::optional<CycleLogObserver> log;
+  if (args.has("log")) sim.observeCognitions(&log.emplace(args.get("log")));
   const int robot = sim.robotIds().front();
   Cognition* cognition = sim.cognition(robot);
   if (cognition == nullptr)
@@ -172,6 +177,9 @@ int runDemo(const std::vector<std::string>& argv) {
   }
   text << "wrote " << out.string() << "/: summary.json, topdown.png, " << saved
        << " annotated frames, timing.json, summary.txt\n";
+  if (log)
+    text << "wrote the cycle log " << args.get("log") << " (" << log->cycles()
+         << " robot cycles; `cuefusion replay " << args.get("log") << "`)\n";
   writeText(out / "timing.json", timing.dump(2) + "\n");
   writeText(out / "summary.txt", text.str());
   if (args.has("json")) {

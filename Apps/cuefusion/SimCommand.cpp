@@ -8,9 +8,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
+#include "Apps/Common/CycleLogObserver.h"
 #include "Sim2D/Output/RunSummary.h"
 #include "Sim2D/Output/TopDownView.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
@@ -43,6 +45,9 @@ int runSim(const std::vector<std::string>& argv) {
       .option("duration", "S", "override the scenario's duration in seconds")
       .option("out", "DIR", "output directory", "sim_out")
       .option("frames", "K", "save every K-th camera frame of robot 0", "0")
+      .option("log", "FILE",
+              "write a cycle log (LCM log file) of every robot with a cognition, for `cuefusion "
+              "replay`")
       .flag("no-camera", "do not render camera images")
       .flag("quiet", "no progress on stderr");
   if (!args.parse(argv)) return 0;
@@ -72,6 +77,8 @@ int runSim(const std::vector<std::string>& argv) {
 
   const auto begin = std::chrono::steady_clock::now();
   sim2d::Simulator sim(std::move(scenario), options);
+  std::optional<CycleLogObserver> log;
+  if (args.has("log")) sim.observeCognitions(&log.emplace(args.get("log")));
   const bool save_frames = frames_every > 0 && sim.cameraEnabled();
   if (frames_every > 0 && !sim.cameraEnabled())
     std::cerr << "sim: cameras are off (--no-camera or camera.enabled: false); "
@@ -138,7 +145,11 @@ int runSim(const std::vector<std::string>& argv) {
                 << p["detail"].get<std::string>() << "\n";
     std::cout << "wrote " << (out / "summary.json").string() << ", "
               << (out / "topdown.png").string()
-              << (save_frames ? ", " + std::to_string(frames.size()) + " frames" : "") << "\n";
+              << (save_frames ? ", " + std::to_string(frames.size()) + " frames" : "")
+              << (log ? ", " + args.get("log") + " (" + std::to_string(log->cycles()) +
+                            " robot cycles)"
+                      : "")
+              << "\n";
   }
   return 0;  // the run completed; whether it passed is in the output and summary.json
 }

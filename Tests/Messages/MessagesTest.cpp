@@ -1,13 +1,13 @@
 // LCM messages: blackboard <-> message round trips, cycle logs, memq publish/subscribe.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <lcm/lcm-cpp.hpp>
-#include <unistd.h>
 
-#include "Messages/Converters.h"
 #include "Framework/ModuleRegistry.h"
+#include "Messages/Converters.h"
 #include "Messages/CycleLog.h"
 #include "Messages/LcmRobotLink.h"
 #include "Representations/Infrastructure/CameraImage.h"
@@ -18,6 +18,7 @@
 #include "Representations/Infrastructure/SonarData.h"
 #include "Representations/Motion/HeadRequest.h"
 #include "Representations/Motion/WalkRequest.h"
+#include "Representations/Sim2D/GroundTruth.h"
 
 namespace cuefusion {
 namespace {
@@ -79,6 +80,88 @@ TEST(Messages, InconsistentImageSizeGivesAnEmptyImage) {
   EXPECT_EQ(target.get<SonarData>().left_distance_m, 0.75);  // the rest still arrives
 }
 
+TEST(Messages, FrameInputsAsPngCarryTheSamePixels) {
+  Blackboard source;
+  fill(source, 3);
+  const auto message = makeFrameInputs(0, source, ImageFormat::png);
+  EXPECT_EQ(message.image_format, "png");
+  Blackboard target;
+  ASSERT_TRUE(applyFrameInputs(message, target));
+  EXPECT_EQ(cv::norm(target.get<CameraImage>().bgr, source.get<CameraImage>().bgr, cv::NORM_INF),
+            0.0);
+}
+
+TEST(Messages, AnUndecodableOrUnknownImageGivesAnEmptyImageAndTheRestArrives) {
+  Blackboard source;
+  fill(source, 4);
+  auto cut = makeFrameInputs(0, source, ImageFormat::png);
+  cut.image_data.resize(cut.image_data.size() / 2);
+  cut.image_size = static_cast<int32_t>(cut.image_data.size());
+  auto unknown = makeFrameInputs(0, source);
+  unknown.image_format = "jpeg2000";
+  auto wrong_size = makeFrameInputs(0, source, ImageFormat::png);
+  wrong_size.image_width = 16;  // the PNG decodes to 8 pixels wide
+  for (const auto* message : {&cut, &unknown, &wrong_size}) {
+    Blackboard target;
+    EXPECT_FALSE(applyFrameInputs(*message, target)) << message->image_format;
+    EXPECT_TRUE(target.get<CameraImage>().bgr.empty());
+    EXPECT_EQ(target.get<SonarData>().left_distance_m, 0.75);
+  }
+}
+
+TEST(Messages, SimTruthRoundTripsThroughTheWireFormat) {
+  Blackboard source;
+  fill(source, 9);
+  GroundTruth& truth = source.get<GroundTruth>();
+  truth.valid = true;
+  truth.robot_pose = {{-1.25, 0.5}, 0.75};
+  GroundTruthObstacle o;
+  o.id = 3;
+  o.is_robot = false;
+  o.position_m = {2.0, -0.5};
+  o.velocity_mps = {0.1, 0.2};
+  o.radius_m = 0.15;
+  o.distance_m = 2.06;
+  o.bearing_rad = -0.245;
+  o.in_view = true;
+  o.box_x_px = 10;
+  o.box_y_px = 20;
+  o.box_width_px = 30;
+  o.box_height_px = 40;
+  o.visible_fraction = 0.625;
+  truth.obstacles = {o, GroundTruthObstacle{}};
+  const auto message = makeSimTruth(2, source);
+  std::vector<char> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+  ASSERT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
+            static_cast<int>(bytes.size()));
+  cuefusion_msgs::SimTruth decoded;
+  ASSERT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
+            static_cast<int>(bytes.size()));
+  EXPECT_EQ(decoded.robot_id, 2);
+  EXPECT_EQ(decoded.cycle, 9);
+  Blackboard target;
+  applySimTruth(decoded, target);
+  const GroundTruth& back = target.get<GroundTruth>();
+  EXPECT_TRUE(back.valid);
+  EXPECT_EQ(back.robot_pose.translation_m, truth.robot_pose.translation_m);
+  EXPECT_EQ(back.robot_pose.rotation_rad, 0.75);
+  ASSERT_EQ(back.obstacles.size(), 2U);
+  const GroundTruthObstacle& b = back.obstacles[0];
+  EXPECT_EQ(b.id, 3);
+  EXPECT_FALSE(b.is_robot);
+  EXPECT_EQ(b.position_m, o.position_m);
+  EXPECT_EQ(b.velocity_mps, o.velocity_mps);
+  EXPECT_EQ(b.radius_m, o.radius_m);
+  EXPECT_EQ(b.distance_m, o.distance_m);
+  EXPECT_EQ(b.bearing_rad, o.bearing_rad);
+  EXPECT_TRUE(b.in_view);
+  EXPECT_EQ(b.box_x_px, 10);
+  EXPECT_EQ(b.box_y_px, 20);
+  EXPECT_EQ(b.box_width_px, 30);
+  EXPECT_EQ(b.box_height_px, 40);
+  EXPECT_EQ(b.visible_fraction, 0.625);
+}
+
 TEST(Messages, CycleLogRoundTripAndIsByteIdentical) {
   const auto first = tempPath("a.lcmlog");
   const auto second = tempPath("b.lcmlog");
@@ -134,6 +217,78 @@ TEST(Messages, CorruptEventsAreCountedAndSkipped) {
   std::filesystem::remove(path);
 }
 
+/// A log of `cycles` cycles, robot 0, with the truth valid when `with_truth`.
+void writeLog(const std::string& path, int cycles, bool with_truth) {
+  CycleLogWriter writer(path);
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    Blackboard b;
+    fill(b, cycle);
+    b.get<GroundTruth>().valid = with_truth;
+    writer.writeInputs(0, b);
+    writer.writeOutputs(0, b);
+  }
+}
+
+TEST(Messages, TheTruthIsLoggedBeforeTheInputsItBelongsTo) {
+  const auto path = tempPath("truth.lcmlog");
+  writeLog(path, 2, true);
+  CycleLogReader reader(path);
+  std::vector<std::size_t> kinds;  // variant index of each event
+  while (auto event = reader.next()) kinds.push_back(event->index());
+  const std::size_t truth = 3;
+  const std::size_t inputs = 1;
+  const std::size_t walk = 2;
+  EXPECT_EQ(kinds, (std::vector<std::size_t>{truth, inputs, walk, truth, inputs, walk}));
+  const auto without = tempPath("no_truth.lcmlog");
+  writeLog(without, 2, false);  // a real robot's log: no truth at all
+  CycleLogReader plain(without);
+  kinds.clear();
+  while (auto event = plain.next()) kinds.push_back(event->index());
+  EXPECT_EQ(kinds, (std::vector<std::size_t>{inputs, walk, inputs, walk}));
+  std::filesystem::remove(path);
+  std::filesystem::remove(without);
+}
+
+TEST(Messages, ALogCutOffMidEventIsReadUpToItsLastCompleteEvent) {
+  const auto path = tempPath("cut.lcmlog");
+  writeLog(path, 3, false);
+  {
+    CycleLogReader whole(path);
+    while (whole.next()) {
+    }
+    EXPECT_EQ(whole.events(), 6);
+    EXPECT_EQ(whole.trailingBytes(), 0);
+  }
+  const auto size = static_cast<long>(std::filesystem::file_size(path));
+  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(size - 5));
+  CycleLogReader reader(path);
+  int inputs = 0;
+  int walks = 0;
+  while (auto event = reader.next()) {
+    inputs += std::holds_alternative<cuefusion_msgs::FrameInputs>(*event) ? 1 : 0;
+    walks += std::holds_alternative<cuefusion_msgs::WalkCommand>(*event) ? 1 : 0;
+  }
+  EXPECT_EQ(inputs, 3);
+  EXPECT_EQ(walks, 2);  // the last one is cut
+  EXPECT_EQ(reader.events(), 5);
+  EXPECT_GT(reader.trailingBytes(), 0);
+  EXPECT_LT(reader.trailingBytes(), size / 3);  // at most the cut event
+  std::filesystem::remove(path);
+}
+
+TEST(Messages, BytesThatAreNoLogAreNoEventsAndAllTrailing) {
+  const auto path = tempPath("noise.lcmlog");
+  {
+    std::ofstream out(path, std::ios::binary);
+    for (int i = 0; i < 4096; ++i) out.put(static_cast<char>((i * 37 + 11) % 251));
+  }
+  CycleLogReader reader(path);
+  EXPECT_FALSE(reader.next().has_value());
+  EXPECT_EQ(reader.events(), 0);
+  EXPECT_EQ(reader.trailingBytes(), 4096);
+  std::filesystem::remove(path);
+}
+
 TEST(Messages, MissingLogIsAClearError) {
   EXPECT_THROW(CycleLogReader("/nonexistent/dir/log.lcmlog"), Error);
 }
@@ -184,8 +339,8 @@ CUEFUSION_MODULE(LinkToyWalker, "Test")
 namespace {
 
 TEST(Messages, RemoteCognitionAnswersEachCycleOverLcm) {
-  const auto root = std::filesystem::temp_directory_path() /
-                    ("cuefusion-link-" + std::to_string(getpid()));
+  const auto root =
+      std::filesystem::temp_directory_path() / ("cuefusion-link-" + std::to_string(getpid()));
   std::filesystem::create_directories(root / "Default");
   std::ofstream(root / "Default" / "modules.yaml")
       << "boundary: [SonarData]\nproviders:\n  WalkRequest: LinkToyWalker\n";

@@ -1,0 +1,97 @@
+// Cycle logs of simulated runs: `sim --log` then `replay` reproduces every motion output; the
+// logged truth is what the oracle modules need; another configuration is named, not hidden.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <lcm/lcm-cpp.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "Apps/Common/CycleLogObserver.h"
+#include "Apps/Common/CycleReplay.h"
+#include "Sim2D/Scenario/ScenarioLoader.h"
+#include "Tests/Support/RunCuefusion.h"
+
+namespace cuefusion::app {
+namespace {
+
+const std::filesystem::path kConfigRoot = std::filesystem::path(CUEFUSION_SOURCE_DIR) / "Config";
+
+/// Logs `seconds` of the scenario (whole pipeline on rendered images for `crossing`).
+std::string logRun(const std::string& scenario, double seconds, const std::string& name) {
+  const auto location = sim2d::resolveScenario(kConfigRoot, scenario);
+  sim2d::SimulatorOptions options;
+  options.config_root = kConfigRoot;
+  options.config_scenario = location.config_scenario;
+  options.duration_s = seconds;
+  sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
+  const std::string path = ::testing::TempDir() + name;
+  CycleLogObserver log(path);
+  sim.observeCognitions(&log);
+  sim.run();
+  EXPECT_EQ(log.cycles(), sim.cycle());  // crossing: robot 0 alone runs a cognition
+  return path;
+}
+
+TEST(CycleReplay, ARenderedRunReplaysToTheSameOutputsEveryCycle) {
+  const std::string path = logRun("crossing", 1.0, "replay_same.lcmlog");
+  const ReplayResult r = replayCycleLog(path, {kConfigRoot, "crossing", ""}, 0);
+  EXPECT_EQ(r.cycles, 30);
+  EXPECT_EQ(r.compared, 30);
+  EXPECT_EQ(r.mismatches, 0);
+  EXPECT_TRUE(r.identical());
+  EXPECT_EQ(r.bad_inputs, 0);  // every PNG image decoded to its size
+  EXPECT_EQ(r.trailing_bytes, 0);
+  EXPECT_TRUE(r.modules_with_other_parameters.empty());
+  std::filesystem::remove(path);
+}
+
+TEST(CycleReplay, WithoutTheLoggedTruthThePoseOracleCannotReplay) {
+  const std::string path = logRun("crossing", 1.0, "replay_truth.lcmlog");
+  const std::string stripped = ::testing::TempDir() + "replay_no_truth.lcmlog";
+  {
+    lcm::LogFile in(path, "r");
+    lcm::LogFile out(stripped, "w");
+    while (const lcm::LogEvent* event = in.readNextEvent()) {
+      if (event->channel.rfind("CUEFUSION_TRUTH_", 0) == 0) continue;
+      lcm::LogEvent copy = *event;  // writeEvent takes a mutable event
+      out.writeEvent(&copy);
+    }
+  }
+  const ReplayResult r = replayCycleLog(stripped, {kConfigRoot, "crossing", ""}, 0);
+  EXPECT_EQ(r.cycles, 30);
+  EXPECT_GT(r.mismatches, 0);  // RobotPoseOracle has no pose, so the walker does otherwise
+  std::filesystem::remove(path);
+  std::filesystem::remove(stripped);
+}
+
+TEST(CycleReplay, AnotherConfigurationNamesTheModulesWhoseParametersDiffer) {
+  const std::string path = logRun("crossing", 0.2, "replay_other.lcmlog");
+  const ReplayResult r = replayCycleLog(path, {kConfigRoot, "", ""}, 0);
+  EXPECT_FALSE(r.modules_with_other_parameters.empty());
+  const ReplayResult none = replayCycleLog(path, {kConfigRoot, "crossing", ""}, 7);
+  EXPECT_EQ(none.cycles, 0);  // robot 7 is not in the log
+  EXPECT_FALSE(none.identical());
+  std::filesystem::remove(path);
+}
+
+TEST(CycleReplay, SimLogThenReplayFromTheCommandLine) {
+  const std::string config = " --config " + kConfigRoot.string();
+  const std::string log = ::testing::TempDir() + "replay_cli.lcmlog";
+  const auto [sim_status, sim_text] =
+      test::runCuefusion("sim" + config + " --scenario crossing --duration 0.5 --quiet --out " +
+                         ::testing::TempDir() + "replay_cli_out --log " + log);
+  ASSERT_EQ(sim_status, 0) << sim_text;
+  const auto [status, text] =
+      test::runCuefusion("replay " + log + config + " --scenario crossing --json");
+  EXPECT_EQ(status, 0) << text;
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["cycles"], 15);
+  EXPECT_EQ(j["compared"], 15);
+  EXPECT_EQ(j["mismatches"], 0);
+  EXPECT_TRUE(j["identical"].get<bool>());
+  std::filesystem::remove(log);
+}
+
+}  // namespace
+}  // namespace cuefusion::app
