@@ -2,6 +2,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "Representations/Behavior/ActivationGraph.h"
 #include "Representations/Infrastructure/CameraImage.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Infrastructure/FrameInfo.h"
@@ -130,6 +131,16 @@ void applyWalkCommand(const cuefusion_msgs::WalkCommand& m, Blackboard& blackboa
   auto& head = blackboard.get<HeadRequest>();
   head.yaw_rad = m.head_yaw_rad;
   head.pitch_rad = m.head_pitch_rad;
+}
+
+cuefusion_msgs::BehaviorActivation makeBehaviorActivation(int robot_id, Blackboard& blackboard) {
+  cuefusion_msgs::BehaviorActivation m{};
+  m.robot_id = robot_id;
+  m.cycle = blackboard.get<FrameInfo>().cycle;
+  for (const ActiveOption& o : blackboard.get<ActivationGraph>().options)
+    m.options.push_back({o.option, o.state, o.depth, o.option_time_s, o.state_time_s});
+  m.option_count = static_cast<int32_t>(m.options.size());
+  return m;
 }
 
 cuefusion_msgs::SimTruth makeSimTruth(int robot_id, Blackboard& blackboard) {

@@ -1,6 +1,7 @@
 #pragma once
 // Conversions between a robot's boundary representations and their LCM messages.
 
+#include <cuefusion_msgs/BehaviorActivation.hpp>
 #include <cuefusion_msgs/FrameInputs.hpp>
 #include <cuefusion_msgs/SimTruth.hpp>
 #include <cuefusion_msgs/WalkCommand.hpp>
@@ -21,6 +22,9 @@ cuefusion_msgs::FrameInputs makeFrameInputs(int robot_id, Blackboard& blackboard
 /// image does not decode, or does not match its width and height, or has an unknown
 /// image_format, gets an empty image (and returns false); the rest still arrives.
 bool applyFrameInputs(const cuefusion_msgs::FrameInputs& message, Blackboard& blackboard);
+
+/// The cycle's activation record (ActivationGraph) read from a blackboard.
+cuefusion_msgs::BehaviorActivation makeBehaviorActivation(int robot_id, Blackboard& blackboard);
 
 /// The simulator's truth on a blackboard (GroundTruth) as a message.
 cuefusion_msgs::SimTruth makeSimTruth(int robot_id, Blackboard& blackboard);

@@ -6,6 +6,7 @@
 
 #include "Framework/Error.h"
 #include "Messages/Converters.h"
+#include "Representations/Behavior/ActivationGraph.h"
 #include "Representations/Infrastructure/FrameInfo.h"
 #include "Representations/Sim2D/GroundTruth.h"
 
@@ -17,6 +18,9 @@ std::string parametersChannel(int robot_id) {
   return "CUEFUSION_PARAMETERS_" + std::to_string(robot_id);
 }
 std::string truthChannel(int robot_id) { return "CUEFUSION_TRUTH_" + std::to_string(robot_id); }
+std::string behaviorChannel(int robot_id) {
+  return "CUEFUSION_BEHAVIOR_" + std::to_string(robot_id);
+}
 
 CycleLogWriter::CycleLogWriter(const std::string& path)
     : file_(std::make_unique<lcm::LogFile>(path, "w")), path_(path) {
@@ -55,8 +59,10 @@ void CycleLogWriter::writeInputs(int robot_id, Blackboard& blackboard) {
 }
 
 void CycleLogWriter::writeOutputs(int robot_id, Blackboard& blackboard) {
-  write(walkChannel(robot_id), makeWalkCommand(robot_id, blackboard),
-        blackboard.get<FrameInfo>().time_s);
+  const double time_s = blackboard.get<FrameInfo>().time_s;
+  write(walkChannel(robot_id), makeWalkCommand(robot_id, blackboard), time_s);
+  if (!blackboard.get<ActivationGraph>().options.empty())
+    write(behaviorChannel(robot_id), makeBehaviorActivation(robot_id, blackboard), time_s);
 }
 
 CycleLogReader::CycleLogReader(const std::string& path)
@@ -87,6 +93,8 @@ std::optional<CycleLogEvent> CycleLogReader::next() {
       decoded = decode<cuefusion_msgs::ModuleParameters>(*event);
     } else if (channel.rfind("CUEFUSION_TRUTH_", 0) == 0) {
       decoded = decode<cuefusion_msgs::SimTruth>(*event);
+    } else if (channel.rfind("CUEFUSION_BEHAVIOR_", 0) == 0) {
+      decoded = decode<cuefusion_msgs::BehaviorActivation>(*event);
     } else {
       continue;
     }

@@ -9,6 +9,7 @@
 #include <string>
 #include <variant>
 
+#include <cuefusion_msgs/BehaviorActivation.hpp>
 #include <cuefusion_msgs/FrameInputs.hpp>
 #include <cuefusion_msgs/ModuleParameters.hpp>
 #include <cuefusion_msgs/SimTruth.hpp>
@@ -23,6 +24,7 @@ std::string inputsChannel(int robot_id);
 std::string walkChannel(int robot_id);
 std::string parametersChannel(int robot_id);
 std::string truthChannel(int robot_id);
+std::string behaviorChannel(int robot_id);
 
 /// Writes a cycle log.
 class CycleLogWriter {
@@ -34,7 +36,8 @@ class CycleLogWriter {
   /// The boundary inputs now on the blackboard (before the cycle runs), the image as PNG; in
   /// Sim2D (a valid GroundTruth) the truth first, which the oracle modules read.
   void writeInputs(int robot_id, Blackboard& blackboard);
-  /// The motion output now on the blackboard (after the cycle ran).
+  /// The motion output now on the blackboard (after the cycle ran), and the cycle's activation
+  /// record when a behaviour ran.
   void writeOutputs(int robot_id, Blackboard& blackboard);
 
  private:
@@ -46,7 +49,8 @@ class CycleLogWriter {
 
 /// One decoded event of a cycle log.
 using CycleLogEvent = std::variant<cuefusion_msgs::ModuleParameters, cuefusion_msgs::FrameInputs,
-                                   cuefusion_msgs::WalkCommand, cuefusion_msgs::SimTruth>;
+                                   cuefusion_msgs::WalkCommand, cuefusion_msgs::SimTruth,
+                                   cuefusion_msgs::BehaviorActivation>;
 
 /// Reads a cycle log event by event; events on other channels are skipped, events that do
 /// not decode are counted and skipped. A log cut off mid-event (or followed by bytes that are no

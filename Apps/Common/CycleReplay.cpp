@@ -5,6 +5,7 @@
 #include "Framework/Cognition.h"
 #include "Messages/Converters.h"
 #include "Messages/CycleLog.h"
+#include "Representations/Behavior/ActivationGraph.h"
 #include "Representations/Sim2D/GroundTruth.h"
 
 namespace cuefusion::app {
@@ -13,6 +14,19 @@ namespace {
 bool sameCommand(const cuefusion_msgs::WalkCommand& a, const cuefusion_msgs::WalkCommand& b) {
   return a.vx_mps == b.vx_mps && a.vy_mps == b.vy_mps && a.omega_radps == b.omega_radps &&
          a.head_yaw_rad == b.head_yaw_rad && a.head_pitch_rad == b.head_pitch_rad;
+}
+
+/// The logged activation record is the one on the blackboard, option by option and exactly.
+bool sameActivation(const cuefusion_msgs::BehaviorActivation& logged, const ActivationGraph& now) {
+  if (logged.options.size() != now.options.size()) return false;
+  for (std::size_t i = 0; i < now.options.size(); ++i) {
+    const auto& a = logged.options[i];
+    const ActiveOption& b = now.options[i];
+    if (a.option != b.option || a.state != b.state || a.depth != b.depth ||
+        a.option_time_s != b.option_time_s || a.state_time_s != b.state_time_s)
+      return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -24,6 +38,7 @@ ReplayResult replayCycleLog(const std::string& path, const ConfigPaths& paths, i
   ReplayResult result;
   const auto effective = cognition.effectiveParameters();
   bool have_output = false;
+  bool have_activation = false;
   cuefusion_msgs::WalkCommand replayed{};
   // The truth logged for the next inputs (Sim2D's oracle modules read it); none: invalid.
   std::optional<cuefusion_msgs::SimTruth> truth;
@@ -39,6 +54,7 @@ ReplayResult replayCycleLog(const std::string& path, const ConfigPaths& paths, i
       cognition.runCycle();
       replayed = makeWalkCommand(robot_id, blackboard);
       have_output = true;
+      have_activation = true;
       ++result.cycles;
     } else if (const auto* logged_truth = std::get_if<cuefusion_msgs::SimTruth>(&*event)) {
       if (logged_truth->robot_id == robot_id) truth = *logged_truth;
@@ -55,6 +71,12 @@ ReplayResult replayCycleLog(const std::string& path, const ConfigPaths& paths, i
         if (!result.first_mismatch_cycle) result.first_mismatch_cycle = walk->cycle;
       }
       have_output = false;
+    } else if (const auto* activation = std::get_if<cuefusion_msgs::BehaviorActivation>(&*event)) {
+      if (activation->robot_id != robot_id || !have_activation) continue;
+      ++result.activations_compared;
+      if (!sameActivation(*activation, blackboard.get<ActivationGraph>()))
+        ++result.activation_mismatches;
+      have_activation = false;
     }
   }
   result.events = reader.events();

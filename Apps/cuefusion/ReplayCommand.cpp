@@ -45,6 +45,8 @@ int runReplay(const std::vector<std::string>& argv) {
                      {"compared", r.compared},
                      {"mismatches", r.mismatches},
                      {"identical", r.identical()},
+                     {"activations_compared", r.activations_compared},
+                     {"activation_mismatches", r.activation_mismatches},
                      {"bad_inputs", r.bad_inputs},
                      {"events", r.events},
                      {"undecodable_events", r.undecodable_events},
@@ -57,7 +59,8 @@ int runReplay(const std::vector<std::string>& argv) {
     std::cout << "replayed " << r.cycles << " cycles of robot " << robot << "; compared "
               << r.compared << " outputs: " << r.mismatches << " differ";
     if (r.first_mismatch_cycle) std::cout << " (first at cycle " << *r.first_mismatch_cycle << ")";
-    std::cout << "\n";
+    std::cout << "; " << r.activation_mismatches << " of " << r.activations_compared
+              << " activation records differ\n";
     if (r.bad_inputs > 0 || r.undecodable_events > 0)
       std::cout << r.bad_inputs << " inputs with a bad image, " << r.undecodable_events
                 << " undecodable events skipped\n";

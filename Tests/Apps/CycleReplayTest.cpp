@@ -6,7 +6,9 @@
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include <cuefusion_msgs/BehaviorActivation.hpp>
 #include "Apps/Common/CycleLogObserver.h"
 #include "Apps/Common/CycleReplay.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
@@ -33,12 +35,32 @@ std::string logRun(const std::string& scenario, double seconds, const std::strin
   return path;
 }
 
+/// Copies a log, passing each event through `edit`, which may change it or drop it (false).
+template <class Edit>
+std::string copyLog(const std::string& path, const std::string& name, Edit edit) {
+  const std::string copy_path = ::testing::TempDir() + name;
+  lcm::LogFile in(path, "r");
+  lcm::LogFile out(copy_path, "w");
+  while (const lcm::LogEvent* event = in.readNextEvent()) {
+    lcm::LogEvent copy = *event;  // writeEvent takes a mutable event
+    std::vector<char> bytes(static_cast<const char*>(event->data),
+                            static_cast<const char*>(event->data) + event->datalen);
+    if (!edit(copy.channel, bytes)) continue;
+    copy.data = bytes.data();
+    copy.datalen = static_cast<int32_t>(bytes.size());
+    out.writeEvent(&copy);
+  }
+  return copy_path;
+}
+
 TEST(CycleReplay, ARenderedRunReplaysToTheSameOutputsEveryCycle) {
   const std::string path = logRun("crossing", 1.0, "replay_same.lcmlog");
   const ReplayResult r = replayCycleLog(path, {kConfigRoot, "crossing", ""}, 0);
   EXPECT_EQ(r.cycles, 30);
   EXPECT_EQ(r.compared, 30);
   EXPECT_EQ(r.mismatches, 0);
+  EXPECT_EQ(r.activations_compared, 30);  // BehaviorControl's record, every cycle
+  EXPECT_EQ(r.activation_mismatches, 0);
   EXPECT_TRUE(r.identical());
   EXPECT_EQ(r.bad_inputs, 0);  // every PNG image decoded to its size
   EXPECT_EQ(r.trailing_bytes, 0);
@@ -48,21 +70,41 @@ TEST(CycleReplay, ARenderedRunReplaysToTheSameOutputsEveryCycle) {
 
 TEST(CycleReplay, WithoutTheLoggedTruthThePoseOracleCannotReplay) {
   const std::string path = logRun("crossing", 1.0, "replay_truth.lcmlog");
-  const std::string stripped = ::testing::TempDir() + "replay_no_truth.lcmlog";
-  {
-    lcm::LogFile in(path, "r");
-    lcm::LogFile out(stripped, "w");
-    while (const lcm::LogEvent* event = in.readNextEvent()) {
-      if (event->channel.rfind("CUEFUSION_TRUTH_", 0) == 0) continue;
-      lcm::LogEvent copy = *event;  // writeEvent takes a mutable event
-      out.writeEvent(&copy);
-    }
-  }
+  const std::string stripped = copyLog(
+      path, "replay_no_truth.lcmlog", [](const std::string& channel, std::vector<char>& /*bytes*/) {
+        return channel.rfind("CUEFUSION_TRUTH_", 0) != 0;
+      });
   const ReplayResult r = replayCycleLog(stripped, {kConfigRoot, "crossing", ""}, 0);
   EXPECT_EQ(r.cycles, 30);
   EXPECT_GT(r.mismatches, 0);  // RobotPoseOracle has no pose, so the walker does otherwise
   std::filesystem::remove(path);
   std::filesystem::remove(stripped);
+}
+
+TEST(CycleReplay, ABehaviourThatDidOtherwiseIsNotIdentical) {
+  const std::string path = logRun("crossing", 0.5, "replay_behaviour.lcmlog");
+  int edited = 0;
+  const std::string edited_path =
+      copyLog(path, "replay_behaviour_edited.lcmlog",
+              [&](const std::string& channel, std::vector<char>& bytes) {
+                if (channel != "CUEFUSION_BEHAVIOR_0" || edited > 0) return true;
+                cuefusion_msgs::BehaviorActivation m{};
+                EXPECT_EQ(m.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
+                          static_cast<int>(bytes.size()));
+                if (m.options.empty()) return true;
+                m.options.back().state += "_elsewhere";
+                bytes.resize(static_cast<std::size_t>(m.getEncodedSize()));
+                m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+                ++edited;
+                return true;
+              });
+  ASSERT_EQ(edited, 1);
+  const ReplayResult r = replayCycleLog(edited_path, {kConfigRoot, "crossing", ""}, 0);
+  EXPECT_EQ(r.mismatches, 0);  // the motion is the same
+  EXPECT_EQ(r.activation_mismatches, 1);
+  EXPECT_FALSE(r.identical());
+  std::filesystem::remove(path);
+  std::filesystem::remove(edited_path);
 }
 
 TEST(CycleReplay, AnotherConfigurationNamesTheModulesWhoseParametersDiffer) {
@@ -89,6 +131,7 @@ TEST(CycleReplay, SimLogThenReplayFromTheCommandLine) {
   EXPECT_EQ(j["cycles"], 15);
   EXPECT_EQ(j["compared"], 15);
   EXPECT_EQ(j["mismatches"], 0);
+  EXPECT_EQ(j["activations_compared"], 15);
   EXPECT_TRUE(j["identical"].get<bool>());
   std::filesystem::remove(log);
 }

@@ -10,6 +10,7 @@
 #include "Messages/Converters.h"
 #include "Messages/CycleLog.h"
 #include "Messages/LcmRobotLink.h"
+#include "Representations/Behavior/ActivationGraph.h"
 #include "Representations/Infrastructure/CameraImage.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Infrastructure/FrameInfo.h"
@@ -247,6 +248,33 @@ TEST(Messages, TheTruthIsLoggedBeforeTheInputsItBelongsTo) {
   EXPECT_EQ(kinds, (std::vector<std::size_t>{inputs, walk, inputs, walk}));
   std::filesystem::remove(path);
   std::filesystem::remove(without);
+}
+
+TEST(Messages, TheActivationRecordIsLoggedAfterTheMotionOutput) {
+  const auto path = tempPath("activation.lcmlog");
+  {
+    CycleLogWriter writer(path);
+    Blackboard b;
+    fill(b, 6);
+    b.get<ActivationGraph>().options = {{"SafeNavigateTo", "walking", 0, 1.5, 0.25},
+                                        {"HeadScan", "glance_left", 1, 3.0, 0.125}};
+    writer.writeOutputs(0, b);
+  }
+  CycleLogReader reader(path);
+  auto walk = reader.next();
+  ASSERT_TRUE(walk && std::holds_alternative<cuefusion_msgs::WalkCommand>(*walk));
+  auto record = reader.next();
+  ASSERT_TRUE(record && std::holds_alternative<cuefusion_msgs::BehaviorActivation>(*record));
+  const auto& m = std::get<cuefusion_msgs::BehaviorActivation>(*record);
+  EXPECT_EQ(m.cycle, 6);
+  ASSERT_EQ(m.options.size(), 2U);
+  EXPECT_EQ(m.options[1].option, "HeadScan");
+  EXPECT_EQ(m.options[1].state, "glance_left");
+  EXPECT_EQ(m.options[1].depth, 1);
+  EXPECT_EQ(m.options[1].option_time_s, 3.0);
+  EXPECT_EQ(m.options[1].state_time_s, 0.125);
+  EXPECT_FALSE(reader.next().has_value());
+  std::filesystem::remove(path);
 }
 
 TEST(Messages, ALogCutOffMidEventIsReadUpToItsLastCompleteEvent) {
