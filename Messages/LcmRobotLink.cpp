@@ -1,19 +1,40 @@
 #include "Messages/LcmRobotLink.h"
 
 #include <chrono>
+#include <fstream>
 
 #include "Messages/Converters.h"
 #include "Messages/CycleLog.h"
+#include "Representations/Sim2D/GroundTruth.h"
 
 namespace cuefusion {
+
+std::optional<long> udpReceiveBufferLimitBytes() {
+  std::ifstream file("/proc/sys/net/core/rmem_max");
+  long bytes = 0;
+  if (file >> bytes) return bytes;
+  return std::nullopt;
+}
 
 LcmRobotServer::LcmRobotServer(lcm::LCM& lcm, Cognition& cognition, int robot_id)
     : lcm_(lcm), cognition_(cognition), robot_id_(robot_id) {
   subscription_ = lcm_subscribe(lcm_.getUnderlyingLCM(), inputsChannel(robot_id).c_str(),
                                 &LcmRobotServer::onInputs, this);
+  truth_subscription_ = lcm_subscribe(lcm_.getUnderlyingLCM(), truthChannel(robot_id).c_str(),
+                                      &LcmRobotServer::onTruth, this);
 }
 
-LcmRobotServer::~LcmRobotServer() { lcm_unsubscribe(lcm_.getUnderlyingLCM(), subscription_); }
+LcmRobotServer::~LcmRobotServer() {
+  lcm_unsubscribe(lcm_.getUnderlyingLCM(), truth_subscription_);
+  lcm_unsubscribe(lcm_.getUnderlyingLCM(), subscription_);
+}
+
+void LcmRobotServer::onTruth(const lcm_recv_buf_t* buffer, const char* /*channel*/, void* self) {
+  auto& server = *static_cast<LcmRobotServer*>(self);
+  cuefusion_msgs::SimTruth message;
+  if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) return;
+  if (message.robot_id == server.robot_id_) server.truth_ = std::move(message);
+}
 
 void LcmRobotServer::onInputs(const lcm_recv_buf_t* buffer, const char* /*channel*/, void* self) {
   auto& server = *static_cast<LcmRobotServer*>(self);
@@ -23,12 +44,26 @@ void LcmRobotServer::onInputs(const lcm_recv_buf_t* buffer, const char* /*channe
     return;
   }
   if (message.robot_id != server.robot_id_) return;
-  if (!applyFrameInputs(message, server.cognition_.blackboard())) ++server.bad_inputs_;
-  server.cognition_.runCycle();
-  const auto answer = makeWalkCommand(server.robot_id_, server.cognition_.blackboard());
-  server.lcm_.publish(walkChannel(server.robot_id_), &answer);
-  ++server.cycles_;
   ++server.handled_;
+  if (server.last_cycle_ == message.cycle) {
+    ++server.repeated_inputs_;
+    server.lcm_.publish(walkChannel(server.robot_id_), &server.last_answer_);
+    return;
+  }
+  Blackboard& blackboard = server.cognition_.blackboard();
+  if (!applyFrameInputs(message, blackboard)) ++server.bad_inputs_;
+  if (server.truth_ && server.truth_->cycle == message.cycle) {
+    applySimTruth(*server.truth_, blackboard);
+    ++server.cycles_with_truth_;
+  } else {
+    blackboard.get<GroundTruth>() = GroundTruth{};
+  }
+  server.truth_.reset();
+  server.cognition_.runCycle();
+  server.last_cycle_ = message.cycle;
+  server.last_answer_ = makeWalkCommand(server.robot_id_, blackboard);
+  server.lcm_.publish(walkChannel(server.robot_id_), &server.last_answer_);
+  ++server.cycles_;
 }
 
 int LcmRobotServer::handle(int timeout_ms) {
@@ -55,8 +90,11 @@ void LcmRobotClient::onWalk(const lcm_recv_buf_t* buffer, const char* /*channel*
 }
 
 std::optional<cuefusion_msgs::WalkCommand> LcmRobotClient::exchange(
-    const cuefusion_msgs::FrameInputs& inputs, int timeout_ms) {
+    const cuefusion_msgs::FrameInputs& inputs, int timeout_ms,
+    const cuefusion_msgs::SimTruth* truth) {
   last_.reset();
+  // One socket sends both, the truth first, so the robot side has it when the inputs arrive.
+  if (truth != nullptr) lcm_.publish(truthChannel(robot_id_), truth);
   lcm_.publish(inputsChannel(robot_id_), &inputs);
   // The wall clock only bounds how long the sensor side waits; it never reaches a module.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);

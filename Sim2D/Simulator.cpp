@@ -32,9 +32,12 @@ Simulator::Simulator(ScenarioSettings scenario, SimulatorOptions options)
     auto robot =
         std::make_unique<RobotSim>(settings, scenario_, world_->addRobot(settings.id, pose));
     if (options_.cognition && settings.cognition) {
-      robot->cognition = std::make_unique<Cognition>(
-          ConfigPaths{options_.config_root, options_.config_scenario, settings.name}, settings.id);
-      GameState& game = robot->cognition->blackboard().get<GameState>();
+      if (options_.remote_cognition) robot->remote = options_.remote_cognition(settings.id);
+      if (!robot->remote)
+        robot->cognition = std::make_unique<Cognition>(
+            ConfigPaths{options_.config_root, options_.config_scenario, settings.name},
+            settings.id);
+      GameState& game = robot->brain()->get<GameState>();
       game.team_number = settings.team == "red" ? 1 : 2;
       game.player_number = ++team_players[settings.team];
     }
@@ -212,9 +215,10 @@ void Simulator::sense() {
     r->frame_truth.reset();
     const bool requested = std::find(frame_requests_.begin(), frame_requests_.end(),
                                      r->settings.id) != frame_requests_.end();
-    if (!r->cognition && !requested) continue;
+    Blackboard* brain = r->brain();
+    if (brain == nullptr && !requested) continue;
     GroundTruth truth = groundTruth(r->settings.id);
-    if (camera_enabled_ && (r->cognition || requested)) {
+    if (camera_enabled_) {
       if (!scene) scene = renderScene();
       r->frame = renderWith(*scene, r->settings.id, false);
       for (const auto& seen : r->frame->visible) {
@@ -230,9 +234,9 @@ void Simulator::sense() {
       }
       r->frame_truth = truth;
     }
-    if (!r->cognition) continue;
+    if (brain == nullptr) continue;
     r->last_sonar = r->sonar.measure(*world_, r->settings.id, r->pose());
-    Blackboard& bb = r->cognition->blackboard();
+    Blackboard& bb = *brain;
     bb.get<FrameInfo>() = {cycle_, t, kCycle_s};
     CameraImage& image = bb.get<CameraImage>();
     image.bgr = r->frame ? r->frame->bgr : cv::Mat();
@@ -260,10 +264,12 @@ void Simulator::think() {
       if (observer_ != nullptr) observer_->inputsReady(r->settings.id, *r->cognition);
       r->cognition->runCycle();
       if (observer_ != nullptr) observer_->cycleRan(r->settings.id, *r->cognition);
-      if (!r->controller) {
-        r->walk_request = r->cognition->blackboard().get<WalkRequest>();
-        r->head_request = r->cognition->blackboard().get<HeadRequest>();
-      }
+    } else if (r->remote) {
+      r->remote->runCycle();
+    }
+    if (Blackboard* brain = r->brain(); brain != nullptr && !r->controller) {
+      r->walk_request = brain->get<WalkRequest>();
+      r->head_request = brain->get<HeadRequest>();
     }
   }
 }

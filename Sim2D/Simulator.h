@@ -14,6 +14,7 @@
 #include "Representations/Infrastructure/SonarData.h"
 #include "Representations/Sim2D/GroundTruth.h"
 #include "Sim2D/Camera/RenderScene.h"
+#include "Sim2D/Robot/RemoteCognition.h"
 #include "Sim2D/Scenario/Predicates.h"
 #include "Sim2D/Scenario/ScenarioConfig.h"
 #include "Sim2D/SimRecord.h"
@@ -29,6 +30,9 @@ struct SimulatorOptions {
   std::optional<double> duration_s;
   std::optional<bool> camera;  ///< overrides camera.enabled
   bool cognition = true;       ///< false: no cognition instances (their robots stand still)
+  /// For each robot that runs a cognition: its cognition in another process, or nullptr (the
+  /// default) for one in this process. Remote cognitions are not shown to a CognitionObserver.
+  std::function<std::unique_ptr<RemoteCognition>(int robot_id)> remote_cognition;
 };
 
 class RobotSim;
@@ -76,7 +80,7 @@ class Simulator {
   void setHeadAngles(int id, double yaw_rad, double pitch_rad);
   [[nodiscard]] double headYaw(int id) const;
   [[nodiscard]] double headPitch(int id) const;
-  /// The robot's cognition instance, or nullptr.
+  /// The robot's cognition instance in this process, or nullptr.
   [[nodiscard]] Cognition* cognition(int id) const;
   /// From the next cycle on, `observer` (not owned; nullptr: none) sees every cognition's cycle.
   void observeCognitions(CognitionObserver* observer) { observer_ = observer; }

@@ -21,7 +21,7 @@ int runRobot(const std::vector<std::string>& argv) {
       .option("robot", "ID", "robot id", "0")
       .option("robot-config", "NAME", "Robots/<NAME> configuration to apply")
       .option("lcm", "URL", "LCM provider (loopback only in tests)",
-              "udpm://239.255.76.67:7667?ttl=0")
+              "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304")
       .option("cycles", "N", "stop after N cycles (0: no limit)", "0")
       .option("idle-timeout", "S", "stop after S seconds without input", "10");
   if (!args.parse(argv)) return 0;
@@ -35,6 +35,10 @@ int runRobot(const std::vector<std::string>& argv) {
   if (!lcm.good()) throw Error("cannot open LCM provider '" + args.get("lcm") + "'");
   LcmRobotServer server(lcm, cognition, robot);
   std::cerr << "robot " << robot << " ready on " << args.get("lcm") << "\n";
+  if (const auto limit = udpReceiveBufferLimitBytes(); limit && *limit < kImageReceiveBufferBytes)
+    std::cerr << "robot: WARNING: net.core.rmem_max is " << *limit
+              << " bytes; inputs with 640x480 images (0.9 MB) will not arrive over udpm. "
+                 "Raise it: sysctl -w net.core.rmem_max=4194304\n";
   double idle = 0.0;
   constexpr int kPollMs = 100;
   while ((max_cycles == 0 || server.cycles() < max_cycles) && idle < idle_s) {
@@ -42,12 +46,15 @@ int runRobot(const std::vector<std::string>& argv) {
   }
   const nlohmann::json report{{"robot", robot},
                               {"cycles", server.cycles()},
+                              {"cycles_with_truth", server.cyclesWithTruth()},
+                              {"repeated_inputs", server.repeatedInputs()},
                               {"bad_inputs", server.badInputs()}};
   if (args.has("json")) {
     std::cout << report.dump(2) << "\n";
   } else {
-    std::cout << "robot " << robot << ": ran " << server.cycles() << " cycles, "
-              << server.badInputs() << " inputs with a bad image\n";
+    std::cout << "robot " << robot << ": ran " << server.cycles() << " cycles ("
+              << server.cyclesWithTruth() << " with Sim2D's truth), " << server.badInputs()
+              << " inputs with a bad image\n";
   }
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
 #include "Apps/Common/CycleLogObserver.h"
+#include "Apps/Common/LcmRemoteCognition.h"
 #include "Sim2D/Output/RunSummary.h"
 #include "Sim2D/Output/TopDownView.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
@@ -48,6 +49,10 @@ int runSim(const std::vector<std::string>& argv) {
       .option("log", "FILE",
               "write a cycle log (LCM log file) of every robot with a cognition, for `cuefusion "
               "replay`")
+      .option("remote-robot", "ID",
+              "run this robot's cognition in another process: `cuefusion robot --robot ID` with "
+              "the same --scenario and --lcm, started before or after (it may load for 60 s)")
+      .option("lcm", "URL", "LCM provider of --remote-robot", "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304")
       .flag("no-camera", "do not render camera images")
       .flag("quiet", "no progress on stderr");
   if (!args.parse(argv)) return 0;
@@ -75,8 +80,24 @@ int runSim(const std::vector<std::string>& argv) {
   const std::filesystem::path out = args.get("out");
   std::filesystem::create_directories(out);
 
+  std::optional<lcm::LCM> lcm;
+  LcmRemoteCognition* remote = nullptr;
+  if (args.has("remote-robot")) {
+    const int remote_id = args.getInt("remote-robot");
+    lcm.emplace(args.get("lcm"));
+    if (!lcm->good()) throw Error("sim: cannot open LCM provider '" + args.get("lcm") + "'");
+    options.remote_cognition = [&](int robot_id) -> std::unique_ptr<sim2d::RemoteCognition> {
+      if (robot_id != remote_id) return nullptr;
+      auto link = std::make_unique<LcmRemoteCognition>(*lcm, robot_id);
+      remote = link.get();
+      return link;
+    };
+  }
   const auto begin = std::chrono::steady_clock::now();
   sim2d::Simulator sim(std::move(scenario), options);
+  if (args.has("remote-robot") && remote == nullptr)
+    throw UsageError("sim: --remote-robot " + args.get("remote-robot") +
+                     " is no robot with a cognition in this scenario");
   std::optional<CycleLogObserver> log;
   if (args.has("log")) sim.observeCognitions(&log.emplace(args.get("log")));
   const bool save_frames = frames_every > 0 && sim.cameraEnabled();
@@ -119,7 +140,14 @@ int runSim(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "%ssim %s: %.1f s simulated in %.2f s wall\n", line_start,
                  sim.scenario().name.c_str(), sim.time_s(), wall_s);
 
-  const nlohmann::json summary = sim2d::runSummary(sim, sim.scenario().name, wall_s);
+  nlohmann::json summary = sim2d::runSummary(sim, sim.scenario().name, wall_s);
+  if (remote != nullptr) {
+    summary["remote_robot"] = {{"id", args.getInt("remote-robot")},
+                               {"missed_cycles", remote->missedCycles()}};
+    if (remote->missedCycles() > 0)
+      std::cerr << "sim: the remote robot missed " << remote->missedCycles()
+                << " cycles (stood still in them)\n";
+  }
   writeText(out / "summary.json", summary.dump(2) + "\n");
   cv::imwrite((out / "topdown.png").string(), sim2d::drawTopDown(sim));
   if (save_frames) writeText(out / "frames.json", frames.dump(2) + "\n");

@@ -13,6 +13,7 @@
 #include "Sim2D/Rng.h"
 #include "Sim2D/Robot/HeadModel.h"
 #include "Sim2D/Robot/OdometrySimulator.h"
+#include "Sim2D/Robot/RemoteCognition.h"
 #include "Sim2D/Robot/WalkModel.h"
 #include "Sim2D/Sensors/SonarSimulator.h"
 
@@ -35,6 +36,12 @@ class RobotSim {
     head_request.pitch_rad = settings.head_pitch_rad;
   }
 
+  /// The boundary blackboard of whatever cognition drives the robot (local or remote), or nullptr.
+  [[nodiscard]] Blackboard* brain() const {
+    if (cognition) return &cognition->blackboard();
+    return remote ? &remote->blackboard() : nullptr;
+  }
+
   /// The body's true pose (field frame).
   [[nodiscard]] Pose2D pose() const {
     const b2Vec2 p = body->GetPosition();
@@ -49,6 +56,7 @@ class RobotSim {
   SonarSimulator sonar;
   std::unique_ptr<MotionController> controller;  ///< nullptr: driven by its cognition
   std::unique_ptr<Cognition> cognition;
+  std::unique_ptr<RemoteCognition> remote;  ///< instead of `cognition`: one in another process
   WalkRequest walk_request;
   HeadRequest head_request;
   SonarData last_sonar;

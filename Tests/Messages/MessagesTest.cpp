@@ -321,6 +321,41 @@ TEST(Messages, MissingLogIsAClearError) {
   EXPECT_THROW(CycleLogReader("/nonexistent/dir/log.lcmlog"), Error);
 }
 
+TEST(Messages, TheRobotSideRunsWithTheTruthSentBesideTheInputsAndOnceACycle) {
+  const auto root =
+      std::filesystem::temp_directory_path() / ("cuefusion-truth-" + std::to_string(getpid()));
+  std::filesystem::create_directories(root / "Default");
+  std::ofstream(root / "Default" / "modules.yaml")
+      << "boundary: [GroundTruth]\nproviders:\n  WalkRequest: LinkToyTruthWalker\n";
+  Cognition cognition(ConfigPaths{root, "", ""}, 5);
+  lcm::LCM lcm("memq://");
+  LcmRobotServer server(lcm, cognition, 5);
+  LcmRobotClient client(lcm, 5);
+  Blackboard sensors;
+  fill(sensors, 0);
+  sensors.get<GroundTruth>().valid = true;
+  sensors.get<GroundTruth>().robot_pose.translation_m = {1.25, 0.0};
+  const auto truth = makeSimTruth(5, sensors);
+  auto answer = client.exchange(makeFrameInputs(5, sensors), 1000, &truth);
+  ASSERT_TRUE(answer.has_value());
+  EXPECT_EQ(answer->vy_mps, 1.25);  // the truth arrived with its inputs
+  EXPECT_EQ(answer->vx_mps, 1.0);
+  // The same cycle again (a sensor side that resent it): the same answer, not a second run.
+  answer = client.exchange(makeFrameInputs(5, sensors), 1000, &truth);
+  ASSERT_TRUE(answer.has_value());
+  EXPECT_EQ(answer->vx_mps, 1.0);
+  EXPECT_EQ(server.repeatedInputs(), 1);
+  // The next cycle without a truth: GroundTruth is invalid, not the last one kept.
+  fill(sensors, 1);
+  answer = client.exchange(makeFrameInputs(5, sensors), 1000);
+  ASSERT_TRUE(answer.has_value());
+  EXPECT_EQ(answer->vy_mps, 0.0);
+  EXPECT_EQ(answer->vx_mps, 2.0);
+  EXPECT_EQ(server.cycles(), 2);
+  EXPECT_EQ(server.cyclesWithTruth(), 1);
+  std::filesystem::remove_all(root);
+}
+
 /// Collects WalkCommand messages delivered by LCM (through the C API, as LcmRobotLink does).
 struct WalkReceiver {
   std::vector<cuefusion_msgs::WalkCommand> received;
@@ -363,6 +398,22 @@ class LinkToyWalker : public Module<> {
   void update(WalkRequest& out) { out.vx_mps = sonar->left_distance_m; }
 };
 CUEFUSION_MODULE(LinkToyWalker, "Test")
+
+/// Walks sideways at the true robot x per second (0 without a valid truth), and counts its
+/// cycles in vx: what the robot side knew of the simulator's truth, and how often it ran.
+class LinkToyTruthWalker : public Module<> {
+ public:
+  Requires<GroundTruth> truth{this};
+  Provides<WalkRequest> walk{this};
+  void update(WalkRequest& out) {
+    out.vy_mps = truth->valid ? truth->robot_pose.translation_m.x() : 0.0;
+    out.vx_mps = ++runs_;
+  }
+
+ private:
+  int runs_ = 0;
+};
+CUEFUSION_MODULE(LinkToyTruthWalker, "Test")
 
 namespace {
 

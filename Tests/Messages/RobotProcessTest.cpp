@@ -66,8 +66,9 @@ TEST(RobotProcess, AnswersEachCycleOverUdpMulticastWithItsRealModules) {
                 std::isfinite(answer->omega_radps));
     max_head_yaw_rad = std::max(max_head_yaw_rad, std::abs(answer->head_yaw_rad));
   }
-  // Its modules ran: without a global pose (no self-locator, and the pose oracle's truth does
-  // not cross the boundary) the behaviour keeps the robot standing, while the head scan turns.
+  // Its modules ran: without a global pose (no self-locator, and this sensor side sends no
+  // SimTruth for the pose oracle) the behaviour keeps the robot standing, while the head scan
+  // turns.
   EXPECT_EQ(answer->vx_mps, 0.0);
   EXPECT_EQ(answer->omega_radps, 0.0);
   EXPECT_GT(max_head_yaw_rad, 0.2);

@@ -1,0 +1,102 @@
+// A robot's cognition in its own process (`cuefusion robot`), driven by Sim2D over LCM, walks
+// exactly as the same cognition in the simulator's process: everything it needs crosses the
+// boundary (raw images, sonar, odometry, and Sim2D's truth for the pose oracle).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "Apps/Common/LcmRemoteCognition.h"
+#include "Sim2D/Scenario/ScenarioLoader.h"
+#include "Sim2D/Simulator.h"
+
+namespace cuefusion::app {
+namespace {
+
+const std::filesystem::path kConfigRoot = std::filesystem::path(CUEFUSION_SOURCE_DIR) / "Config";
+
+/// Robot 0's trajectory over `seconds` of `crossing`, its cognition local or behind `remote`.
+std::vector<sim2d::TrajectorySample> crossing(
+    double seconds, bool camera,
+    const std::function<std::unique_ptr<sim2d::RemoteCognition>(int)>& remote) {
+  const auto location = sim2d::resolveScenario(kConfigRoot, "crossing");
+  sim2d::SimulatorOptions options;
+  options.config_root = kConfigRoot;
+  options.config_scenario = location.config_scenario;
+  options.duration_s = seconds;
+  options.remote_cognition = remote;
+  options.camera = camera;
+  sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
+  sim.run();
+  return sim.records().front().trajectory;
+}
+
+/// Runs `crossing` with robot 0's cognition in a `cuefusion robot` process and in this one, and
+/// checks that both walk the same, pose for pose.
+void expectTheSameWalkRemoteAndLocal(bool camera, int port_offset) {
+  // A port of our own, so that parallel test runs on this host do not hear each other.
+  const int port = 20000 + static_cast<int>((getpid() + port_offset) % 20000);
+  const std::string url =
+      "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0&recv_buf_size=4194304";
+  const std::string command = std::string(CUEFUSION_TEST_BINARY_DIR) +
+                              "/bin/cuefusion robot --config " + kConfigRoot.string() +
+                              " --scenario crossing --robot 0 --lcm '" + url +
+                              "' --idle-timeout 3 --json 2>/dev/null";
+  std::unique_ptr<FILE, int (*)(FILE*)> robot(popen(command.c_str(), "r"), pclose);
+  ASSERT_TRUE(robot) << command;
+  constexpr double kSeconds = 1.5;
+  std::vector<sim2d::TrajectorySample> remote_run;
+  long missed = -1;
+  {
+    lcm::LCM lcm(url);
+    ASSERT_TRUE(lcm.good()) << url;
+    LcmRemoteCognition* link = nullptr;
+    remote_run = crossing(kSeconds, camera, [&](int id) -> std::unique_ptr<sim2d::RemoteCognition> {
+      if (id != 0) return nullptr;
+      auto made = std::make_unique<LcmRemoteCognition>(lcm, id);
+      link = made.get();
+      return made;
+    });
+    ASSERT_NE(link, nullptr);
+    missed = link->missedCycles();
+  }
+  const auto local_run = crossing(kSeconds, camera, {});
+  EXPECT_EQ(missed, 0);
+  ASSERT_EQ(remote_run.size(), local_run.size());
+  for (std::size_t i = 0; i < local_run.size(); ++i) {
+    EXPECT_EQ(remote_run[i].pose.translation_m, local_run[i].pose.translation_m) << "sample " << i;
+    EXPECT_EQ(remote_run[i].pose.rotation_rad, local_run[i].pose.rotation_rad) << "sample " << i;
+  }
+  // It walked (the pose oracle had its truth): a standing robot would match trivially.
+  EXPECT_GT((local_run.back().pose.translation_m - local_run.front().pose.translation_m).norm(),
+            0.05);
+
+  std::string output;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, robot.get()) != nullptr) output += buffer;
+  const int status = pclose(robot.release());
+  EXPECT_EQ(status, 0) << output;
+  const auto report = nlohmann::json::parse(output, nullptr, false);
+  ASSERT_FALSE(report.is_discarded()) << output;
+  EXPECT_EQ(report.at("cycles").get<int>(), 45);
+  EXPECT_EQ(report.at("cycles_with_truth").get<int>(), 45);
+}
+
+TEST(RemoteRobot, WalksAsTheSameCognitionInTheSimulatorsProcess) {
+  expectTheSameWalkRemoteAndLocal(false, 7919);  // sonar, odometry and truth; small messages
+}
+
+TEST(RemoteRobot, WithRenderedImagesWalksAsTheSameCognitionInTheSimulatorsProcess) {
+  const auto limit = udpReceiveBufferLimitBytes();
+  if (!limit || *limit < kImageReceiveBufferBytes)
+    GTEST_SKIP() << "net.core.rmem_max " << (limit ? *limit : -1)
+                 << " bytes: 0.9 MB image messages cannot arrive over udpm on this host";
+  expectTheSameWalkRemoteAndLocal(true, 104729);
+}
+
+}  // namespace
+}  // namespace cuefusion::app
