@@ -2,9 +2,7 @@
 // exactly as the same cognition in the simulator's process: everything it needs crosses the
 // boundary (raw images, sonar, odometry, and Sim2D's truth for the pose oracle).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -13,6 +11,7 @@
 #include "Apps/Common/LcmRemoteCognition.h"
 #include "Sim2D/Scenario/ScenarioLoader.h"
 #include "Sim2D/Simulator.h"
+#include "Tests/Support/RobotProcess.h"
 
 namespace cuefusion::app {
 namespace {
@@ -37,17 +36,11 @@ std::vector<sim2d::TrajectorySample> crossing(
 
 /// Runs `crossing` with robot 0's cognition in a `cuefusion robot` process and in this one, and
 /// checks that both walk the same, pose for pose.
-void expectTheSameWalkRemoteAndLocal(bool camera, int port_offset) {
-  // A port of our own, so that parallel test runs on this host do not hear each other.
-  const int port = 20000 + static_cast<int>((getpid() + port_offset) % 20000);
-  const std::string url =
-      "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0&recv_buf_size=4194304";
-  const std::string command = std::string(CUEFUSION_TEST_BINARY_DIR) +
-                              "/bin/cuefusion robot --config " + kConfigRoot.string() +
-                              " --scenario crossing --robot 0 --lcm '" + url +
-                              "' --idle-timeout 3 --json 2>/dev/null";
-  std::unique_ptr<FILE, int (*)(FILE*)> robot(popen(command.c_str(), "r"), pclose);
-  ASSERT_TRUE(robot) << command;
+void expectTheSameWalkRemoteAndLocal(bool camera, int salt) {
+  const std::string url = test::privateLcmUrl(salt);
+  test::RobotProcess robot("--config " + kConfigRoot.string() +
+                           " --scenario crossing --robot 0 --lcm '" + url + "' --idle-timeout 3");
+  ASSERT_TRUE(robot.started()) << robot.command();
   constexpr double kSeconds = 1.5;
   std::vector<sim2d::TrajectorySample> remote_run;
   long missed = -1;
@@ -75,12 +68,8 @@ void expectTheSameWalkRemoteAndLocal(bool camera, int port_offset) {
   EXPECT_GT((local_run.back().pose.translation_m - local_run.front().pose.translation_m).norm(),
             0.05);
 
-  std::string output;
-  char buffer[256];
-  while (std::fgets(buffer, sizeof buffer, robot.get()) != nullptr) output += buffer;
-  const int status = pclose(robot.release());
+  const auto [status, report, output] = robot.finish();
   EXPECT_EQ(status, 0) << output;
-  const auto report = nlohmann::json::parse(output, nullptr, false);
   ASSERT_FALSE(report.is_discarded()) << output;
   EXPECT_EQ(report.at("cycles").get<int>(), 45);
   EXPECT_EQ(report.at("cycles_with_truth").get<int>(), 45);

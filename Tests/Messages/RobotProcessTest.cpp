@@ -2,10 +2,8 @@
 // this host only (ttl=0), answers every cycle with the output of its real modules.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -19,6 +17,7 @@
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Infrastructure/OdometryData.h"
 #include "Representations/Infrastructure/SonarData.h"
+#include "Tests/Support/RobotProcess.h"
 
 namespace cuefusion {
 namespace {
@@ -37,14 +36,9 @@ cuefusion_msgs::FrameInputs clearPathInputs(int cycle) {
 }
 
 TEST(RobotProcess, AnswersEachCycleOverUdpMulticastWithItsRealModules) {
-  // A port of our own, so that parallel test runs on this host do not hear each other.
-  const int port = 20000 + static_cast<int>(getpid() % 20000);
-  const std::string url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
-  const std::string command = std::string(CUEFUSION_TEST_BINARY_DIR) +
-                              "/bin/cuefusion robot --scenario crossing --robot 0 --lcm '" + url +
-                              "' --idle-timeout 2 --json 2>/dev/null";
-  std::unique_ptr<FILE, int (*)(FILE*)> robot(popen(command.c_str(), "r"), pclose);
-  ASSERT_TRUE(robot) << command;
+  const std::string url = test::privateLcmUrl(0);
+  test::RobotProcess robot("--scenario crossing --robot 0 --lcm '" + url + "' --idle-timeout 2");
+  ASSERT_TRUE(robot.started()) << robot.command();
 
   lcm::LCM lcm(url);
   ASSERT_TRUE(lcm.good()) << url;
@@ -54,7 +48,7 @@ TEST(RobotProcess, AnswersEachCycleOverUdpMulticastWithItsRealModules) {
   for (int attempt = 0; attempt < 60 && !answer; ++attempt) {
     answer = client.exchange(clearPathInputs(0), 500);
   }
-  ASSERT_TRUE(answer.has_value()) << "no answer from " << command;
+  ASSERT_TRUE(answer.has_value()) << "no answer from " << robot.command();
   constexpr int kCycles = 30;
   double max_head_yaw_rad = 0.0;
   for (int cycle = 1; cycle < kCycles; ++cycle) {
@@ -73,12 +67,8 @@ TEST(RobotProcess, AnswersEachCycleOverUdpMulticastWithItsRealModules) {
   EXPECT_EQ(answer->omega_radps, 0.0);
   EXPECT_GT(max_head_yaw_rad, 0.2);
 
-  std::string output;
-  char buffer[256];
-  while (std::fgets(buffer, sizeof buffer, robot.get()) != nullptr) output += buffer;
-  const int status = pclose(robot.release());
+  const auto [status, report, output] = robot.finish();
   EXPECT_EQ(status, 0) << output;
-  const auto report = nlohmann::json::parse(output, nullptr, false);
   ASSERT_FALSE(report.is_discarded()) << output;
   EXPECT_GE(report.at("cycles").get<int>(), kCycles);
   EXPECT_EQ(report.at("bad_inputs").get<int>(), 0);
