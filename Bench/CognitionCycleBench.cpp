@@ -2,7 +2,8 @@
 // ColorMap, MSER-SIFT on the full 640x480 frame, sonar, ObstacleModel, behaviour, potential
 // field) against OpenCV's full SIFT (DoG detector + descriptors) on the same frame, both
 // single-threaded in this process. The paper could afford VM once a second; the ratio says
-// whether we can afford it every frame.
+// whether we can afford it every frame. Also what a cycle log adds to a cycle: the frame's
+// inputs made into a message and encoded, with the image raw (process boundary) and as PNG (logs).
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <vector>
 
 #include "Framework/Cognition.h"
 #include "Framework/ConfigPaths.h"
@@ -88,6 +90,27 @@ void BM_OpenCvFullSiftSameFrame(benchmark::State& state) {
   state.counters["keypoints"] = static_cast<double>(keypoints.size());
 }
 BENCHMARK(BM_OpenCvFullSiftSameFrame)->Unit(benchmark::kMillisecond)->MinTime(5.0);
+
+/// Robot 0's inputs made into FrameInputs (image raw or PNG) and encoded, as a log writes them.
+void encodeInputs(benchmark::State& state, ImageFormat format) {
+  const CapturedCycle captured = captureCrossingCycle();
+  Blackboard blackboard;
+  applyFrameInputs(captured.inputs, blackboard);
+  std::vector<char> bytes;
+  for (auto _ : state) {
+    const cuefusion_msgs::FrameInputs message = makeFrameInputs(0, blackboard, format);
+    bytes.resize(static_cast<std::size_t>(message.getEncodedSize()));
+    message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    benchmark::DoNotOptimize(bytes.data());
+  }
+  state.counters["message_MB"] = static_cast<double>(bytes.size()) / (1024.0 * 1024.0);
+}
+
+void BM_CycleLogInputsRawImage(benchmark::State& state) { encodeInputs(state, ImageFormat::raw); }
+BENCHMARK(BM_CycleLogInputsRawImage)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_CycleLogInputsPngImage(benchmark::State& state) { encodeInputs(state, ImageFormat::png); }
+BENCHMARK(BM_CycleLogInputsPngImage)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace cuefusion

@@ -62,8 +62,12 @@ cuefusion_msgs::FrameInputs makeFrameInputs(int robot_id, Blackboard& blackboard
     m.image_width = continuous.cols;
     m.image_height = continuous.rows;
     if (format == ImageFormat::png) {
-      // Level 1: the rendered images' flat colours compress well even at the fastest level.
-      cv::imencode(".png", continuous, m.image_data, {cv::IMWRITE_PNG_COMPRESSION, 1});
+      // Huffman coding only, at level 1: the renderer's sensor noise leaves little for matching
+      // or row filters to find, so this is smaller and faster than the default
+      // (docs/architecture.md).
+      cv::imencode(".png", continuous, m.image_data,
+                   {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY,
+                    cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY});
       m.image_format = kPngFormat;
     } else {
       m.image_data.assign(continuous.data, continuous.data + continuous.total() * 3);

@@ -18,10 +18,12 @@ namespace {
 
 const std::filesystem::path kConfigRoot = std::filesystem::path(CUEFUSION_SOURCE_DIR) / "Config";
 
-/// Robot 0's trajectory over `seconds` of `crossing`, its cognition local or behind `remote`.
+/// Robot 0's trajectory over `seconds` of `crossing`, its cognition local or behind `remote`;
+/// `at_end` runs while the simulator (and what `remote` made) still exists.
 std::vector<sim2d::TrajectorySample> crossing(
     double seconds, bool camera,
-    const std::function<std::unique_ptr<sim2d::RemoteCognition>(int)>& remote) {
+    const std::function<std::unique_ptr<sim2d::RemoteCognition>(int)>& remote,
+    const std::function<void()>& at_end = {}) {
   const auto location = sim2d::resolveScenario(kConfigRoot, "crossing");
   sim2d::SimulatorOptions options;
   options.config_root = kConfigRoot;
@@ -31,6 +33,7 @@ std::vector<sim2d::TrajectorySample> crossing(
   options.camera = camera;
   sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
   sim.run();
+  if (at_end) at_end();
   return sim.records().front().trajectory;
 }
 
@@ -48,14 +51,16 @@ void expectTheSameWalkRemoteAndLocal(bool camera, int salt) {
     lcm::LCM lcm(url);
     ASSERT_TRUE(lcm.good()) << url;
     LcmRemoteCognition* link = nullptr;
-    remote_run = crossing(kSeconds, camera, [&](int id) -> std::unique_ptr<sim2d::RemoteCognition> {
-      if (id != 0) return nullptr;
-      auto made = std::make_unique<LcmRemoteCognition>(lcm, id);
-      link = made.get();
-      return made;
-    });
+    remote_run = crossing(
+        kSeconds, camera,
+        [&](int id) -> std::unique_ptr<sim2d::RemoteCognition> {
+          if (id != 0) return nullptr;
+          auto made = std::make_unique<LcmRemoteCognition>(lcm, id);
+          link = made.get();
+          return made;
+        },
+        [&] { missed = link != nullptr ? link->missedCycles() : -1; });
     ASSERT_NE(link, nullptr);
-    missed = link->missedCycles();
   }
   const auto local_run = crossing(kSeconds, camera, {});
   EXPECT_EQ(missed, 0);
