@@ -20,6 +20,7 @@
 #include "Representations/Motion/HeadRequest.h"
 #include "Representations/Motion/WalkRequest.h"
 #include "Representations/Sim2D/GroundTruth.h"
+#include "Tests/Support/TempConfig.h"
 
 namespace cuefusion {
 namespace {
@@ -321,16 +322,30 @@ TEST(Messages, MissingLogIsAClearError) {
   EXPECT_THROW(CycleLogReader("/nonexistent/dir/log.lcmlog"), Error);
 }
 
+/// A cognition of one toy walker (registered below) with its boundary, behind an LCM server
+/// on memq://, and the sensor side's client to it.
+struct MemqRobotLink {
+  MemqRobotLink(const std::string& boundary, const std::string& walker, int robot_id)
+      : cognition(configured(config, boundary, walker), robot_id),
+        server(lcm, cognition, robot_id),
+        client(lcm, robot_id) {}
+  static ConfigPaths configured(const test::TempConfig& config, const std::string& boundary,
+                                const std::string& walker) {
+    config.write("Default/modules.yaml",
+                 "boundary: [" + boundary + "]\nproviders:\n  WalkRequest: " + walker + "\n");
+    return config.paths();
+  }
+  test::TempConfig config;
+  Cognition cognition;
+  lcm::LCM lcm{"memq://"};
+  LcmRobotServer server;
+  LcmRobotClient client;
+};
+
 TEST(Messages, TheRobotSideRunsWithTheTruthSentBesideTheInputsAndOnceACycle) {
-  const auto root =
-      std::filesystem::temp_directory_path() / ("cuefusion-truth-" + std::to_string(getpid()));
-  std::filesystem::create_directories(root / "Default");
-  std::ofstream(root / "Default" / "modules.yaml")
-      << "boundary: [GroundTruth]\nproviders:\n  WalkRequest: LinkToyTruthWalker\n";
-  Cognition cognition(ConfigPaths{root, "", ""}, 5);
-  lcm::LCM lcm("memq://");
-  LcmRobotServer server(lcm, cognition, 5);
-  LcmRobotClient client(lcm, 5);
+  MemqRobotLink link("GroundTruth", "LinkToyTruthWalker", 5);
+  LcmRobotServer& server = link.server;
+  LcmRobotClient& client = link.client;
   Blackboard sensors;
   fill(sensors, 0);
   sensors.get<GroundTruth>().valid = true;
@@ -353,7 +368,6 @@ TEST(Messages, TheRobotSideRunsWithTheTruthSentBesideTheInputsAndOnceACycle) {
   EXPECT_EQ(answer->vx_mps, 2.0);
   EXPECT_EQ(server.cycles(), 2);
   EXPECT_EQ(server.cyclesWithTruth(), 1);
-  std::filesystem::remove_all(root);
 }
 
 /// Collects WalkCommand messages delivered by LCM (through the C API, as LcmRobotLink does).
@@ -418,15 +432,9 @@ CUEFUSION_MODULE(LinkToyTruthWalker, "Test")
 namespace {
 
 TEST(Messages, RemoteCognitionAnswersEachCycleOverLcm) {
-  const auto root =
-      std::filesystem::temp_directory_path() / ("cuefusion-link-" + std::to_string(getpid()));
-  std::filesystem::create_directories(root / "Default");
-  std::ofstream(root / "Default" / "modules.yaml")
-      << "boundary: [SonarData]\nproviders:\n  WalkRequest: LinkToyWalker\n";
-  Cognition cognition(ConfigPaths{root, "", ""}, 4);
-  lcm::LCM lcm("memq://");
-  LcmRobotServer server(lcm, cognition, 4);
-  LcmRobotClient client(lcm, 4);
+  MemqRobotLink link("SonarData", "LinkToyWalker", 4);
+  LcmRobotServer& server = link.server;
+  LcmRobotClient& client = link.client;
   for (int cycle = 0; cycle < 3; ++cycle) {
     Blackboard sensors;
     fill(sensors, cycle);
@@ -438,7 +446,6 @@ TEST(Messages, RemoteCognitionAnswersEachCycleOverLcm) {
   }
   EXPECT_EQ(server.cycles(), 3);
   EXPECT_EQ(client.timeouts(), 0);
-  std::filesystem::remove_all(root);
 }
 
 TEST(Messages, ClientTimesOutWithoutARobotAndCountsIt) {
