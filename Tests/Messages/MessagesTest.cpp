@@ -47,16 +47,22 @@ std::string tempPath(const std::string& name) {
       .string();
 }
 
+/// The message encoded and decoded again, as it crosses a process boundary or a log.
+template <class Message>
+Message throughTheWire(const Message& message) {
+  std::vector<char> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+  EXPECT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
+            static_cast<int>(bytes.size()));
+  Message decoded;
+  EXPECT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
+            static_cast<int>(bytes.size()));
+  return decoded;
+}
+
 TEST(Messages, FrameInputsRoundTripThroughTheWireFormat) {
   Blackboard source;
   fill(source, 12);
-  const auto message = makeFrameInputs(3, source);
-  std::vector<char> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  ASSERT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  cuefusion_msgs::FrameInputs decoded;
-  ASSERT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
+  const cuefusion_msgs::FrameInputs decoded = throughTheWire(makeFrameInputs(3, source));
   Blackboard target;
   ASSERT_TRUE(applyFrameInputs(decoded, target));
   EXPECT_EQ(target.get<FrameInfo>().cycle, 12);
@@ -132,13 +138,7 @@ TEST(Messages, SimTruthRoundTripsThroughTheWireFormat) {
   o.box_height_px = 40;
   o.visible_fraction = 0.625;
   truth.obstacles = {o, GroundTruthObstacle{}};
-  const auto message = makeSimTruth(2, source);
-  std::vector<char> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  ASSERT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  cuefusion_msgs::SimTruth decoded;
-  ASSERT_EQ(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
+  const cuefusion_msgs::SimTruth decoded = throughTheWire(makeSimTruth(2, source));
   EXPECT_EQ(decoded.robot_id, 2);
   EXPECT_EQ(decoded.cycle, 9);
   Blackboard target;
