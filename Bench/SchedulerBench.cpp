@@ -3,10 +3,10 @@
 // 33 ms cycle).
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "Framework/Cognition.h"
 #include "Framework/ModuleRegistry.h"
@@ -14,17 +14,17 @@
 namespace cuefusion {
 
 /// Trivial representation/module pairs; module N requires representation N-1.
-#define BENCH_STAGE(N, PREV)                                    \
-  struct BenchRep##N {                                          \
-    int value = 0;                                              \
-  };                                                            \
-  CUEFUSION_REPRESENTATION(BenchRep##N);                        \
-  class BenchModule##N : public Module<> {                      \
-   public:                                                      \
-    Requires<BenchRep##PREV> in{this};                          \
-    Provides<BenchRep##N> out{this};                            \
-    void update(BenchRep##N& o) { o.value = in->value + 1; }    \
-  };                                                            \
+#define BENCH_STAGE(N, PREV)                                 \
+  struct BenchRep##N {                                       \
+    int value = 0;                                           \
+  };                                                         \
+  CUEFUSION_REPRESENTATION(BenchRep##N);                     \
+  class BenchModule##N : public Module<> {                   \
+   public:                                                   \
+    Requires<BenchRep##PREV> in{this};                       \
+    Provides<BenchRep##N> out{this};                         \
+    void update(BenchRep##N& o) { o.value = in->value + 1; } \
+  };                                                         \
   CUEFUSION_MODULE(BenchModule##N, "Bench")
 
 struct BenchRep0 {
@@ -72,11 +72,10 @@ namespace {
 constexpr int kModules = 30;
 
 std::filesystem::path writeConfig() {
-  const auto root =
+  auto root =
       std::filesystem::temp_directory_path() / ("cuefusion-bench-" + std::to_string(getpid()));
   std::filesystem::create_directories(root / "Default");
-  std::ofstream(root / "Default" / "modules.yaml")
-      << "providers:\n  BenchRep29: BenchModule29\n";
+  std::ofstream(root / "Default" / "modules.yaml") << "providers:\n  BenchRep29: BenchModule29\n";
   return root;
 }
 

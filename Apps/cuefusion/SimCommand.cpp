@@ -52,7 +52,8 @@ int runSim(const std::vector<std::string>& argv) {
       .option("remote-robot", "ID",
               "run this robot's cognition in another process: `cuefusion robot --robot ID` with "
               "the same --scenario and --lcm, started before or after (it may load for 60 s)")
-      .option("lcm", "URL", "LCM provider of --remote-robot", "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304")
+      .option("lcm", "URL", "LCM provider of --remote-robot",
+              "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304")
       .flag("no-camera", "do not render camera images")
       .flag("quiet", "no progress on stderr");
   if (!args.parse(argv)) return 0;

@@ -8,7 +8,7 @@ namespace cuefusion {
 struct MotionRequest {
   enum class Mode { stand, walk_to_target };
   Mode mode = Mode::stand;
-  Pose2D target_field;         ///< target in field coordinates (walk_to_target)
+  Pose2D target_field;          ///< target in field coordinates (walk_to_target)
   double speed_fraction = 1.0;  ///< of the walk limits
 };
 

@@ -9,11 +9,11 @@ enum class ColorClass : std::uint8_t {
   field_green,
   line_white,
   ball_orange,
-  robot_white,   ///< NAO body (white/grey)
-  robot_red,     ///< red team parts
-  robot_blue,    ///< blue team parts
+  robot_white,  ///< NAO body (white/grey)
+  robot_red,    ///< red team parts
+  robot_blue,   ///< blue team parts
   goal_white,
-  background,    ///< walls, furniture, people, anything off the field
+  background,  ///< walls, furniture, people, anything off the field
   count
 };
 

@@ -10,8 +10,8 @@ namespace cuefusion {
 /// learned obstacle and background databases; score = obstacle matches in the region.
 struct FeatureObstaclePercept {
   std::vector<ImageObstacle> obstacles;
-  int features = 0;           ///< descriptors computed this frame
-  int obstacle_matches = 0;   ///< of which matched the obstacle database
+  int features = 0;              ///< descriptors computed this frame
+  int obstacle_matches = 0;      ///< of which matched the obstacle database
   bool image_processed = false;  ///< false when no usable image arrived (degraded output)
 };
 

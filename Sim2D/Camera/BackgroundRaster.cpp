@@ -124,9 +124,10 @@ void rasterizeBackground(const Surroundings& room, const CameraProjector& camera
     std::uint8_t* cls = class_mask ? class_mask->ptr<std::uint8_t>(v) : nullptr;
 
     auto put = [&](int u, const std::uint8_t* texel, std::uint8_t label) {
-      out[3 * u] = texel[0];
-      out[3 * u + 1] = texel[1];
-      out[3 * u + 2] = texel[2];
+      std::uint8_t* pixel = out + 3 * static_cast<std::ptrdiff_t>(u);
+      pixel[0] = texel[0];
+      pixel[1] = texel[1];
+      pixel[2] = texel[2];
       if (cls) cls[u] = label;
     };
     // A pixel whose ray leaves the room through a wall (the nearer of the x and y walls).
@@ -147,7 +148,7 @@ void rasterizeBackground(const Surroundings& room, const CameraProjector& camera
       const float distance2 = t_wall * t_wall * (dx * dx + dy * dy + dz * dz);
       int k = 0;
       while (k + 1 < wall_levels_used &&
-             distance2 > wall_level_distance2[static_cast<std::size_t>(k + 1)]) {
+             distance2 > wall_level_distance2[static_cast<std::size_t>(k) + 1]) {
         ++k;
       }
       put(u, clamped(wall_levels[index][static_cast<std::size_t>(k)], along, height - z),
@@ -220,9 +221,10 @@ void rasterizeBackground(const Surroundings& room, const CameraProjector& camera
       const float fys = static_cast<float>(ys);
       for (int u = lo; u <= hi; ++u, x += fxs, y += fys) {
         const std::uint8_t* texel = tiled(l, x, y);
-        out[3 * u] = texel[0];
-        out[3 * u + 1] = texel[1];
-        out[3 * u + 2] = texel[2];
+        std::uint8_t* pixel = out + 3 * static_cast<std::ptrdiff_t>(u);
+        pixel[0] = texel[0];
+        pixel[1] = texel[1];
+        pixel[2] = texel[2];
       }
       if (cls && hi >= lo) std::fill(cls + lo, cls + hi + 1, label);
     };

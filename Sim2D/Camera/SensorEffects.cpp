@@ -9,7 +9,7 @@
 namespace cuefusion::sim2d {
 
 namespace {
-constexpr std::size_t kMaxRowValues = 3 * 4096;  // widest supported row (4096 px)
+constexpr std::size_t kMaxRowValues = std::size_t{3} * 4096;  // widest supported row (4096 px)
 }
 
 std::uint64_t mixSeed(std::uint64_t x) {

@@ -29,7 +29,7 @@ class StandController : public MotionController {
 class RandomWalkController : public MotionController {
  public:
   RandomWalkController(const RobotSettings& robot, const WalkLimits& limits, std::mt19937_64 rng)
-      : settings_(robot.controller), limits_(limits), head_(headOf(robot)), rng_(std::move(rng)) {}
+      : settings_(robot.controller), limits_(limits), head_(headOf(robot)), rng_(rng) {}
 
   ControllerOutput update(const ControllerInput& in) override {
     if (in.time_s >= segment_end_s_) newSegment(in.time_s);
@@ -179,8 +179,7 @@ WalkRequest walkTowards(const Pose2D& pose, const Eigen::Vector2d& target_m, dou
 std::unique_ptr<MotionController> makeController(const RobotSettings& robot,
                                                  const WalkLimits& limits, std::mt19937_64 rng) {
   const std::string& type = robot.controller.type;
-  if (type == "random_walk")
-    return std::make_unique<RandomWalkController>(robot, limits, std::move(rng));
+  if (type == "random_walk") return std::make_unique<RandomWalkController>(robot, limits, rng);
   if (type == "waypoints") return std::make_unique<WaypointController>(robot, limits);
   if (type == "scripted") return std::make_unique<ScriptedController>(robot, limits);
   if (type == "go_to_target") return std::make_unique<GoToTargetController>(robot, limits);

@@ -27,7 +27,7 @@ std::string logRun(const std::string& scenario, double seconds, const std::strin
   options.config_scenario = location.config_scenario;
   options.duration_s = seconds;
   sim2d::Simulator sim(sim2d::loadScenarioFile(location.file), options);
-  const std::string path = ::testing::TempDir() + name;
+  std::string path = ::testing::TempDir() + name;
   CycleLogObserver log(path);
   sim.observeCognitions(&log);
   sim.run();
@@ -38,7 +38,7 @@ std::string logRun(const std::string& scenario, double seconds, const std::strin
 /// Copies a log, passing each event through `edit`, which may change it or drop it (false).
 template <class Edit>
 std::string copyLog(const std::string& path, const std::string& name, Edit edit) {
-  const std::string copy_path = ::testing::TempDir() + name;
+  std::string copy_path = ::testing::TempDir() + name;
   lcm::LogFile in(path, "r");
   lcm::LogFile out(copy_path, "w");
   while (const lcm::LogEvent* event = in.readNextEvent()) {

@@ -97,8 +97,7 @@ TEST(Parameters, WriterRoundTrips) {
 
 TEST(Parameters, SearchOrderIsRobotThenScenarioThenDefault) {
   TempConfig config;
-  config.write("Default/modules.yaml",
-               "boundary: [FrameInfo]\nproviders:\n  ToyA: ZetaProducer\n");
+  config.write("Default/modules.yaml", "boundary: [FrameInfo]\nproviders:\n  ToyA: ZetaProducer\n");
   config.write("Scenarios/s/modules.yaml", "");
   config.write("Default/ZetaProducer.yaml", "offset: 1\n");
   config.write("Scenarios/s/ZetaProducer.yaml", "offset: 2\n");
@@ -116,8 +115,7 @@ TEST(Parameters, SearchOrderIsRobotThenScenarioThenDefault) {
 
 TEST(Parameters, ModuleWithoutFileKeepsCodeDefaults) {
   TempConfig config;
-  config.write("Default/modules.yaml",
-               "boundary: [FrameInfo]\nproviders:\n  ToyA: ZetaProducer\n");
+  config.write("Default/modules.yaml", "boundary: [FrameInfo]\nproviders:\n  ToyA: ZetaProducer\n");
   Cognition cognition(config.paths());
   cognition.runCycle();
   EXPECT_EQ(cognition.blackboard().get<ToyA>().value, 3);
@@ -126,8 +124,7 @@ TEST(Parameters, ModuleWithoutFileKeepsCodeDefaults) {
 
 TEST(Parameters, ErrorInAModulesFileStopsCognitionWithFileLineKey) {
   TempConfig config;
-  config.write("Default/modules.yaml",
-               "boundary: [FrameInfo]\nproviders:\n  ToyA: ZetaProducer\n");
+  config.write("Default/modules.yaml", "boundary: [FrameInfo]\nproviders:\n  ToyA: ZetaProducer\n");
   const auto file = config.write("Default/ZetaProducer.yaml", "offset: 1\nbogus: 2\n");
   try {
     Cognition cognition(config.paths());

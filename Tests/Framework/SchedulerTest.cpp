@@ -68,8 +68,8 @@ TEST(Scheduler, ReportsAMissingProviderAndWhoRequiresIt) {
 
 TEST(Scheduler, ReportsTwoProvidersForOneRepresentation) {
   TempConfig config;
-  const auto file = config.write(
-      "Default/modules.yaml", "providers:\n  ToyA: ZetaProducer\n  ToyA: OtherProducer\n");
+  const auto file = config.write("Default/modules.yaml",
+                                 "providers:\n  ToyA: ZetaProducer\n  ToyA: OtherProducer\n");
   const std::string error = scheduleError(config);
   EXPECT_NE(error.find("two providers for representation 'ToyA'"), std::string::npos) << error;
   EXPECT_NE(error.find(file.string() + ":3"), std::string::npos) << error;

@@ -22,7 +22,7 @@ struct Fixture {
     record.min_clearance_m = 0.12;
     records = {record};
   }
-  PredicateResult evaluate(PredicateSettings p) {
+  PredicateResult evaluate(const PredicateSettings& p) {
     scenario.predicates = {p};
     return evaluatePredicates(scenario, records).front();
   }

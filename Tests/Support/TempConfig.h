@@ -1,11 +1,11 @@
 #pragma once
 // A throw-away configuration tree for tests: write files, get ConfigPaths, removed at the end.
 
+#include <unistd.h>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "Framework/ConfigPaths.h"
 

@@ -66,7 +66,7 @@ void segmentLabels(const ColorSegmenterParameters& parameters, ColorSegmentation
     int a = row_start[static_cast<std::size_t>(y - 1)];
     const int a_end = row_start[static_cast<std::size_t>(y)];
     int b = a_end;
-    const int b_end = row_start[static_cast<std::size_t>(y + 1)];
+    const int b_end = row_start[static_cast<std::size_t>(y) + 1];
     while (a < a_end && b < b_end) {
       const ColorRun& above = out.runs[static_cast<std::size_t>(a)];
       const ColorRun& here = out.runs[static_cast<std::size_t>(b)];

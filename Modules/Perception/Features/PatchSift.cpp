@@ -65,11 +65,12 @@ void PatchSift::orientations(const ScaleSpace& space, float x, float y, float si
   const LevelFrame f = frameOn(space, x, y, sigma * kOrientationExtent / kOrientationRadius);
   const int side = 2 * kOrientationRadius + 3;  // disc plus a one-sample border
   grid_.resize(static_cast<std::size_t>(side) * side);
+  const int centre = side / 2;  // the grid's middle sample (integer by design)
   for (int r = 0; r < side; ++r)
     for (int c = 0; c < side; ++c)
       grid_[r * side + c] =
-          sampleBilinear(*f.image, f.x + static_cast<float>(c - side / 2) * f.spacing,
-                         f.y + static_cast<float>(r - side / 2) * f.spacing);
+          sampleBilinear(*f.image, f.x + static_cast<float>(c - centre) * f.spacing,
+                         f.y + static_cast<float>(r - centre) * f.spacing);
   const std::size_t n = ori_u_.size();
   gx_.resize(n);
   gy_.resize(n);
@@ -120,7 +121,7 @@ void PatchSift::orientations(const ScaleSpace& space, float x, float y, float si
 
 void PatchSift::describe(const ScaleSpace& space, float x, float y, float sigma, float angle_rad,
                          float* out) {
-  std::fill(out, out + kCells * kCells * kBins, 0.f);
+  std::fill_n(out, kCells * kCells * kBins, 0.f);
   if (space.empty() || !(sigma > 0.f)) return;
   const int inner = (kCells + 1) * samples_per_cell_;
   const int side = inner + 2;
@@ -152,7 +153,7 @@ void PatchSift::describe(const ScaleSpace& space, float x, float y, float sigma,
   cv::hal::magnitude32f(gx_.data(), gy_.data(), magnitude_.data(), static_cast<int>(n));
   // Trilinear interpolation into (cells + 2)^2 x (bins + 2), as OpenCV's calcSIFTDescriptor.
   constexpr int kRowStride = (kCells + 2) * (kBins + 2);
-  std::array<float, (kCells + 2) * (kCells + 2) * (kBins + 2)> hist{};
+  std::array<float, static_cast<std::size_t>((kCells + 2) * (kCells + 2) * (kBins + 2))> hist{};
   for (std::size_t i = 0; i < n; ++i) {
     const float rbin = des_rbin_[i];
     const float cbin = des_cbin_[i];

@@ -52,13 +52,13 @@ std::vector<CsvImage> readLabelledCsv(const std::filesystem::path& csv) {
     double v[5];
     bool numeric = true;
     for (int i = 0; i < 5; ++i)
-      numeric = numeric && parseNumber(f[static_cast<std::size_t>(i + 1)], v[i]);
+      numeric = numeric && parseNumber(f[static_cast<std::size_t>(i) + 1], v[i]);
     if (!numeric) {
       if (number == 1 && images.empty()) continue;  // a header line
       for (int i = 0; i < 5; ++i)
-        if (!parseNumber(f[static_cast<std::size_t>(i + 1)], v[i]))
+        if (!parseNumber(f[static_cast<std::size_t>(i) + 1], v[i]))
           fail(std::string("column '") + columns[i + 1] + "' is not a number ('" +
-               f[static_cast<std::size_t>(i + 1)] + "')");
+               f[static_cast<std::size_t>(i) + 1] + "')");
     }
     if (f[0].empty()) fail("empty filename");
     if (!(v[3] > v[1]) || !(v[4] > v[2]) || v[1] < 0 || v[2] < 0)
