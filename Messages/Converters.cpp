@@ -6,6 +6,7 @@
 #include "Representations/Infrastructure/CameraImage.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Infrastructure/GameState.h"
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Infrastructure/OdometryData.h"
 #include "Representations/Infrastructure/SonarData.h"
@@ -82,6 +83,11 @@ cuefusion_msgs::FrameInputs makeFrameInputs(int robot_id, Blackboard& blackboard
   m.odometry_x_m = odometry.pose.translation_m.x();
   m.odometry_y_m = odometry.pose.translation_m.y();
   m.odometry_theta_rad = odometry.pose.rotation_rad;
+  const auto& game = blackboard.get<GameState>();
+  m.game_state = static_cast<int8_t>(game.state);
+  m.penalized = game.penalized;
+  m.team_number = game.team_number;
+  m.player_number = game.player_number;
   return m;
 }
 
@@ -99,7 +105,7 @@ bool applyFrameInputs(const cuefusion_msgs::FrameInputs& m, Blackboard& blackboa
   auto& image = blackboard.get<CameraImage>();
   image.time_s = m.image_time_s;
   image.bgr = decodedImage(m);
-  const bool ok = !image.bgr.empty() || m.image_size == 0;
+  bool ok = !image.bgr.empty() || m.image_size == 0;
   auto& joints = blackboard.get<JointAngles>();
   joints.head_yaw_rad = m.head_yaw_rad;
   joints.head_pitch_rad = m.head_pitch_rad;
@@ -110,6 +116,15 @@ bool applyFrameInputs(const cuefusion_msgs::FrameInputs& m, Blackboard& blackboa
   auto& odometry = blackboard.get<OdometryData>();
   odometry.pose.translation_m = {m.odometry_x_m, m.odometry_y_m};
   odometry.pose.rotation_rad = m.odometry_theta_rad;
+  auto& game = blackboard.get<GameState>();
+  constexpr auto kLastState = static_cast<int8_t>(GameState::State::finished);
+  const bool known_state = m.game_state >= 0 && m.game_state <= kLastState;
+  game.state =
+      known_state ? static_cast<GameState::State>(m.game_state) : GameState::State::initial;
+  ok = ok && known_state;
+  game.penalized = m.penalized;
+  game.team_number = m.team_number;
+  game.player_number = m.player_number;
   return ok;
 }
 

@@ -14,13 +14,14 @@ namespace cuefusion {
 enum class ImageFormat { raw, png };
 
 /// The cycle's sensor inputs (FrameInfo, CameraImage, CameraInfo, JointAngles, SonarData,
-/// OdometryData) read from a blackboard.
+/// OdometryData, GameState) read from a blackboard.
 cuefusion_msgs::FrameInputs makeFrameInputs(int robot_id, Blackboard& blackboard,
                                             ImageFormat format = ImageFormat::raw);
 
-/// Writes a FrameInputs message into a blackboard's boundary representations. A message whose
-/// image does not decode, or does not match its width and height, or has an unknown
-/// image_format, gets an empty image (and returns false); the rest still arrives.
+/// Writes a FrameInputs message into a blackboard's boundary representations, and returns
+/// false when part of it did not arrive intact: an image that does not decode, does not match
+/// its width and height, or has an unknown image_format becomes an empty image; a game state
+/// outside GameState::State becomes `initial` (the robot stands). The rest still arrives.
 bool applyFrameInputs(const cuefusion_msgs::FrameInputs& message, Blackboard& blackboard);
 
 /// The cycle's activation record (ActivationGraph) read from a blackboard.

@@ -18,10 +18,10 @@ struct ReplayResult {
   std::optional<long> first_mismatch_cycle;
   long activations_compared = 0;   ///< logged activation records (behaviour's options, states)
   long activation_mismatches = 0;  ///< of those, records the replayed behaviour did not repeat
-  long bad_inputs = 0;             ///< inputs whose image did not decode (run without an image)
-  long events = 0;                 ///< complete LCM events in the log, on any channel
-  long undecodable_events = 0;     ///< events on our channels that did not decode (skipped)
-  long trailing_bytes = 0;         ///< bytes after the last complete event (a log cut off)
+  long bad_inputs = 0;  ///< inputs not intact (an image that did not decode, a bad game state)
+  long events = 0;      ///< complete LCM events in the log, on any channel
+  long undecodable_events = 0;  ///< events on our channels that did not decode (skipped)
+  long trailing_bytes = 0;      ///< bytes after the last complete event (a log cut off)
   /// Modules whose logged parameters differ from the replaying configuration's.
   std::vector<std::string> modules_with_other_parameters;
   /// Every logged output compared and none differs, nor any activation record.

@@ -62,8 +62,8 @@ int runReplay(const std::vector<std::string>& argv) {
     std::cout << "; " << r.activation_mismatches << " of " << r.activations_compared
               << " activation records differ\n";
     if (r.bad_inputs > 0 || r.undecodable_events > 0)
-      std::cout << r.bad_inputs << " inputs with a bad image, " << r.undecodable_events
-                << " undecodable events skipped\n";
+      std::cout << r.bad_inputs << " inputs not intact (image or game state), "
+                << r.undecodable_events << " undecodable events skipped\n";
   }
   return r.identical() ? 0 : 1;
 }

@@ -54,7 +54,7 @@ int runRobot(const std::vector<std::string>& argv) {
   } else {
     std::cout << "robot " << robot << ": ran " << server.cycles() << " cycles ("
               << server.cyclesWithTruth() << " with Sim2D's truth), " << server.badInputs()
-              << " inputs with a bad image\n";
+              << " inputs not intact (image or game state)\n";
   }
   return 0;
 }

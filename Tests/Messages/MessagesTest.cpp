@@ -14,6 +14,7 @@
 #include "Representations/Infrastructure/CameraImage.h"
 #include "Representations/Infrastructure/CameraInfo.h"
 #include "Representations/Infrastructure/FrameInfo.h"
+#include "Representations/Infrastructure/GameState.h"
 #include "Representations/Infrastructure/JointAngles.h"
 #include "Representations/Infrastructure/OdometryData.h"
 #include "Representations/Infrastructure/SonarData.h"
@@ -39,6 +40,7 @@ void fill(Blackboard& b, int cycle) {
   b.get<JointAngles>() = {0.25, -0.125};
   b.get<SonarData>() = {0.75, std::numeric_limits<double>::quiet_NaN(), true};
   b.get<OdometryData>().pose = {Eigen::Vector2d(1.5, -2.0), 0.3};
+  b.get<GameState>() = {GameState::State::set, true, 7, 3};
 }
 
 std::string tempPath(const std::string& name) {
@@ -75,6 +77,23 @@ TEST(Messages, FrameInputsRoundTripThroughTheWireFormat) {
   EXPECT_TRUE(std::isnan(target.get<SonarData>().right_distance_m));
   EXPECT_TRUE(target.get<SonarData>().updated);
   EXPECT_EQ(target.get<OdometryData>().pose.translation_m, Eigen::Vector2d(1.5, -2.0));
+  const GameState& game = target.get<GameState>();
+  EXPECT_EQ(game.state, GameState::State::set);
+  EXPECT_TRUE(game.penalized);
+  EXPECT_EQ(game.team_number, 7);
+  EXPECT_EQ(game.player_number, 3);
+}
+
+TEST(Messages, AnUnknownGameStateStandsTheRobotAndIsReported) {
+  Blackboard source;
+  fill(source, 2);
+  auto message = makeFrameInputs(0, source);
+  message.game_state = 9;
+  Blackboard target;
+  EXPECT_FALSE(applyFrameInputs(message, target));
+  EXPECT_EQ(target.get<GameState>().state, GameState::State::initial);
+  EXPECT_EQ(target.get<GameState>().team_number, 7);  // the rest still arrives
+  EXPECT_FALSE(target.get<CameraImage>().bgr.empty());
 }
 
 TEST(Messages, InconsistentImageSizeGivesAnEmptyImage) {
