@@ -87,7 +87,9 @@ int runSim(const std::vector<std::string>& argv) {
     const int remote_id = args.getInt("remote-robot");
     lcm.emplace(args.get("lcm"));
     if (!lcm->good()) throw Error("sim: cannot open LCM provider '" + args.get("lcm") + "'");
-    options.remote_cognition = [&](int robot_id) -> std::unique_ptr<sim2d::RemoteCognition> {
+    // remote_id by value: this block ends before the simulator calls the factory.
+    options.remote_cognition =
+        [&lcm, &remote, remote_id](int robot_id) -> std::unique_ptr<sim2d::RemoteCognition> {
       if (robot_id != remote_id) return nullptr;
       auto link = std::make_unique<LcmRemoteCognition>(*lcm, robot_id);
       remote = link.get();

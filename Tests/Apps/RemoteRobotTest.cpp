@@ -12,6 +12,7 @@
 #include "Sim2D/Scenario/ScenarioLoader.h"
 #include "Sim2D/Simulator.h"
 #include "Tests/Support/RobotProcess.h"
+#include "Tests/Support/RunCuefusion.h"
 
 namespace cuefusion::app {
 namespace {
@@ -90,6 +91,39 @@ TEST(RemoteRobot, WithRenderedImagesWalksAsTheSameCognitionInTheSimulatorsProces
     GTEST_SKIP() << "net.core.rmem_max " << (limit ? *limit : -1)
                  << " bytes: 0.9 MB image messages cannot arrive over udpm on this host";
   expectTheSameWalkRemoteAndLocal(true, 104729);
+}
+
+TEST(RemoteRobot, SimRemoteRobotFromTheCommandLineWalksAsSimDoes) {
+  const std::string url = test::privateLcmUrl(31337);
+  test::RobotProcess robot("--config " + kConfigRoot.string() +
+                           " --scenario crossing --robot 0 --lcm '" + url + "' --idle-timeout 3");
+  ASSERT_TRUE(robot.started()) << robot.command();
+  const std::string sim = "sim --config " + kConfigRoot.string() +
+                          " --scenario crossing --duration 1 --no-camera --quiet --json --out " +
+                          ::testing::TempDir() + "remote_cli";
+  const auto [remote_status, remote_text] =
+      test::runCuefusion(sim + " --remote-robot 0 --lcm '" + url + "'");
+  ASSERT_EQ(remote_status, 0) << remote_text;
+  const auto [local_status, local_text] = test::runCuefusion(sim);
+  ASSERT_EQ(local_status, 0) << local_text;
+  const nlohmann::json remote = nlohmann::json::parse(remote_text);
+  const nlohmann::json local = nlohmann::json::parse(local_text);
+  EXPECT_EQ(remote["remote_robot"]["missed_cycles"], 0);
+  EXPECT_EQ(remote["robots"][0]["path_length_m"], local["robots"][0]["path_length_m"]);
+  EXPECT_GT(local["robots"][0]["path_length_m"].get<double>(), 0.05);
+  const auto [status, report, output] = robot.finish();
+  EXPECT_EQ(status, 0) << output;
+  ASSERT_FALSE(report.is_discarded()) << output;
+  EXPECT_EQ(report.at("cycles_with_truth").get<int>(), 30);
+}
+
+TEST(RemoteRobot, ARobotWithoutACognitionCannotBeRemote) {
+  const auto [status, text] =
+      test::runCuefusion("sim --config " + kConfigRoot.string() +
+                         " --scenario crossing --duration 0.1 --quiet --out " +
+                         ::testing::TempDir() + "remote_none --remote-robot 3 2>&1");
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(text.find("--remote-robot 3 is no robot with a cognition"), std::string::npos) << text;
 }
 
 }  // namespace
