@@ -59,7 +59,14 @@ void LcmRobotServer::onInputs(const lcm_recv_buf_t* buffer, const char* /*channe
     blackboard.get<GroundTruth>() = GroundTruth{};
   }
   server.truth_.reset();
+  if (server.log_ != nullptr) {
+    if (!server.parameters_logged_)
+      server.log_->writeParameters(server.robot_id_, server.cognition_, message.time_s);
+    server.parameters_logged_ = true;
+    server.log_->writeInputs(server.robot_id_, blackboard);
+  }
   server.cognition_.runCycle();
+  if (server.log_ != nullptr) server.log_->writeOutputs(server.robot_id_, blackboard);
   server.last_cycle_ = message.cycle;
   server.last_answer_ = makeWalkCommand(server.robot_id_, blackboard);
   server.lcm_.publish(walkChannel(server.robot_id_), &server.last_answer_);

@@ -12,6 +12,7 @@
 #include <cuefusion_msgs/WalkCommand.hpp>
 
 #include "Framework/Cognition.h"
+#include "Messages/CycleLog.h"
 
 namespace cuefusion {
 
@@ -31,8 +32,11 @@ class LcmRobotServer {
   ~LcmRobotServer();
   LcmRobotServer(const LcmRobotServer&) = delete;
   LcmRobotServer& operator=(const LcmRobotServer&) = delete;
-  /// Handles messages for up to timeout_ms; returns the number of cycles run.
+  /// Handles messages for up to timeout_ms; returns the number of inputs handled.
   int handle(int timeout_ms);
+  /// From now on every cycle run is also written to `log` (not owned; nullptr: none), as
+  /// `sim --log` writes it: the parameters once, then each cycle's truth, inputs and outputs.
+  void logTo(CycleLogWriter* log) { log_ = log; }
   [[nodiscard]] long cycles() const { return cycles_; }
   [[nodiscard]] long badInputs() const { return bad_inputs_; }
   /// Inputs answered again without running (the same cycle as the last one run).
@@ -51,6 +55,8 @@ class LcmRobotServer {
   lcm_subscription_t* subscription_ = nullptr;
   lcm_subscription_t* truth_subscription_ = nullptr;
   std::optional<cuefusion_msgs::SimTruth> truth_;
+  CycleLogWriter* log_ = nullptr;
+  bool parameters_logged_ = false;
   std::optional<std::int64_t> last_cycle_;
   cuefusion_msgs::WalkCommand last_answer_{};
   long cycles_ = 0;

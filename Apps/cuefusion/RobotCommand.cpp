@@ -2,6 +2,7 @@
 #include <iostream>
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "Apps/Common/Arguments.h"
 #include "Apps/Common/Command.h"
@@ -23,6 +24,7 @@ int runRobot(const std::vector<std::string>& argv) {
       .option("lcm", "URL", "LCM provider (loopback only in tests)",
               "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304")
       .option("cycles", "N", "stop after N cycles (0: no limit)", "0")
+      .option("log", "FILE", "write a cycle log of the cycles run, for `cuefusion replay`")
       .option("idle-timeout", "S", "stop after S seconds without input", "10");
   if (!args.parse(argv)) return 0;
   const int robot = args.getInt("robot");
@@ -34,6 +36,8 @@ int runRobot(const std::vector<std::string>& argv) {
   lcm::LCM lcm(args.get("lcm"));
   if (!lcm.good()) throw Error("cannot open LCM provider '" + args.get("lcm") + "'");
   LcmRobotServer server(lcm, cognition, robot);
+  std::optional<CycleLogWriter> log;
+  if (args.has("log")) server.logTo(&log.emplace(args.get("log")));
   std::cerr << "robot " << robot << " ready on " << args.get("lcm") << "\n";
   if (const auto limit = udpReceiveBufferLimitBytes(); limit && *limit < kImageReceiveBufferBytes)
     std::cerr << "robot: WARNING: net.core.rmem_max is " << *limit

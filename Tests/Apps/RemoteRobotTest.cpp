@@ -95,8 +95,10 @@ TEST(RemoteRobot, WithRenderedImagesWalksAsTheSameCognitionInTheSimulatorsProces
 
 TEST(RemoteRobot, SimRemoteRobotFromTheCommandLineWalksAsSimDoes) {
   const std::string url = test::privateLcmUrl(31337);
+  const std::string robot_log = ::testing::TempDir() + "remote_robot.lcmlog";
   test::RobotProcess robot("--config " + kConfigRoot.string() +
-                           " --scenario crossing --robot 0 --lcm '" + url + "' --idle-timeout 3");
+                           " --scenario crossing --robot 0 --lcm '" + url +
+                           "' --idle-timeout 3 --log " + robot_log);
   ASSERT_TRUE(robot.started()) << robot.command();
   const std::string sim = "sim --config " + kConfigRoot.string() +
                           " --scenario crossing --duration 1 --no-camera --quiet --json --out " +
@@ -115,6 +117,15 @@ TEST(RemoteRobot, SimRemoteRobotFromTheCommandLineWalksAsSimDoes) {
   EXPECT_EQ(status, 0) << output;
   ASSERT_FALSE(report.is_discarded()) << output;
   EXPECT_EQ(report.at("cycles_with_truth").get<int>(), 30);
+  // What the robot process logged replays to what it answered.
+  const auto [replay_status, replay_text] = test::runCuefusion(
+      "replay " + robot_log + " --config " + kConfigRoot.string() + " --scenario crossing --json");
+  EXPECT_EQ(replay_status, 0) << replay_text;
+  const nlohmann::json replayed = nlohmann::json::parse(replay_text);
+  EXPECT_EQ(replayed["cycles"], 30);
+  EXPECT_EQ(replayed["compared"], 30);
+  EXPECT_EQ(replayed["mismatches"], 0);
+  std::filesystem::remove(robot_log);
 }
 
 TEST(RemoteRobot, ARobotWithoutACognitionCannotBeRemote) {
