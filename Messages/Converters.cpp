@@ -218,4 +218,14 @@ void applySimTruth(const cuefusion_msgs::SimTruth& m, Blackboard& blackboard) {
   }
 }
 
+bool applyCycleTruth(const std::optional<cuefusion_msgs::SimTruth>& truth, std::int64_t cycle,
+                     Blackboard& blackboard) {
+  if (truth && truth->cycle == cycle) {
+    applySimTruth(*truth, blackboard);
+    return true;
+  }
+  blackboard.get<GroundTruth>() = GroundTruth{};
+  return false;
+}
+
 }  // namespace cuefusion

@@ -1,6 +1,9 @@
 #pragma once
 // Conversions between a robot's boundary representations and their LCM messages.
 
+#include <cstdint>
+#include <optional>
+
 #include <cuefusion_msgs/BehaviorActivation.hpp>
 #include <cuefusion_msgs/FrameInputs.hpp>
 #include <cuefusion_msgs/SimTruth.hpp>
@@ -32,6 +35,11 @@ cuefusion_msgs::SimTruth makeSimTruth(int robot_id, Blackboard& blackboard);
 
 /// Writes a SimTruth message into the blackboard's GroundTruth.
 void applySimTruth(const cuefusion_msgs::SimTruth& message, Blackboard& blackboard);
+
+/// The truth for the inputs of `cycle`: `truth` when it is that cycle's, otherwise an invalid
+/// GroundTruth (never a stale one). Returns whether the truth was applied.
+bool applyCycleTruth(const std::optional<cuefusion_msgs::SimTruth>& truth, std::int64_t cycle,
+                     Blackboard& blackboard);
 
 /// The cycle's motion output (WalkRequest, HeadRequest) read from a blackboard.
 cuefusion_msgs::WalkCommand makeWalkCommand(int robot_id, Blackboard& blackboard);

@@ -58,6 +58,13 @@ void CycleLogWriter::writeInputs(int robot_id, Blackboard& blackboard) {
   write(inputsChannel(robot_id), makeFrameInputs(robot_id, blackboard, ImageFormat::png), time_s);
 }
 
+void CycleLogWriter::writeCycleInputs(int robot_id, Cognition& cognition) {
+  Blackboard& blackboard = cognition.blackboard();
+  if (robots_with_parameters_.insert(robot_id).second)
+    writeParameters(robot_id, cognition, blackboard.get<FrameInfo>().time_s);
+  writeInputs(robot_id, blackboard);
+}
+
 void CycleLogWriter::writeOutputs(int robot_id, Blackboard& blackboard) {
   const double time_s = blackboard.get<FrameInfo>().time_s;
   write(walkChannel(robot_id), makeWalkCommand(robot_id, blackboard), time_s);

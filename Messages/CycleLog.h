@@ -6,6 +6,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <variant>
 
@@ -36,6 +37,9 @@ class CycleLogWriter {
   /// The boundary inputs now on the blackboard (before the cycle runs), the image as PNG; in
   /// Sim2D (a valid GroundTruth) the truth first, which the oracle modules read.
   void writeInputs(int robot_id, Blackboard& blackboard);
+  /// A cognition's cycle inputs (writeInputs), preceded, the first time this robot is written,
+  /// by its parameters (writeParameters), so a replay can check its configuration first.
+  void writeCycleInputs(int robot_id, Cognition& cognition);
   /// The motion output now on the blackboard (after the cycle ran), and the cycle's activation
   /// record when a behaviour ran.
   void writeOutputs(int robot_id, Blackboard& blackboard);
@@ -45,6 +49,7 @@ class CycleLogWriter {
   void write(const std::string& channel, const Message& message, double time_s);
   std::unique_ptr<lcm::LogFile> file_;
   std::string path_;
+  std::set<int> robots_with_parameters_;
 };
 
 /// One decoded event of a cycle log.

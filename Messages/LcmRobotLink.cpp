@@ -5,7 +5,6 @@
 
 #include "Messages/Converters.h"
 #include "Messages/CycleLog.h"
-#include "Representations/Sim2D/GroundTruth.h"
 
 namespace cuefusion {
 
@@ -52,19 +51,9 @@ void LcmRobotServer::onInputs(const lcm_recv_buf_t* buffer, const char* /*channe
   }
   Blackboard& blackboard = server.cognition_.blackboard();
   if (!applyFrameInputs(message, blackboard)) ++server.bad_inputs_;
-  if (server.truth_ && server.truth_->cycle == message.cycle) {
-    applySimTruth(*server.truth_, blackboard);
-    ++server.cycles_with_truth_;
-  } else {
-    blackboard.get<GroundTruth>() = GroundTruth{};
-  }
+  if (applyCycleTruth(server.truth_, message.cycle, blackboard)) ++server.cycles_with_truth_;
   server.truth_.reset();
-  if (server.log_ != nullptr) {
-    if (!server.parameters_logged_)
-      server.log_->writeParameters(server.robot_id_, server.cognition_, message.time_s);
-    server.parameters_logged_ = true;
-    server.log_->writeInputs(server.robot_id_, blackboard);
-  }
+  if (server.log_ != nullptr) server.log_->writeCycleInputs(server.robot_id_, server.cognition_);
   server.cognition_.runCycle();
   if (server.log_ != nullptr) server.log_->writeOutputs(server.robot_id_, blackboard);
   server.last_cycle_ = message.cycle;

@@ -56,7 +56,6 @@ class LcmRobotServer {
   lcm_subscription_t* truth_subscription_ = nullptr;
   std::optional<cuefusion_msgs::SimTruth> truth_;
   CycleLogWriter* log_ = nullptr;
-  bool parameters_logged_ = false;
   std::optional<std::int64_t> last_cycle_;
   cuefusion_msgs::WalkCommand last_answer_{};
   long cycles_ = 0;

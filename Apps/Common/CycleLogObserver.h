@@ -2,7 +2,6 @@
 // inputs (with Sim2D's truth) and its motion output, as `cuefusion replay` reads them.
 #pragma once
 
-#include <set>
 #include <string>
 
 #include "Messages/CycleLog.h"
@@ -22,7 +21,6 @@ class CycleLogObserver : public sim2d::CognitionObserver {
 
  private:
   CycleLogWriter writer_;
-  std::set<int> robots_with_parameters_;
   long cycles_ = 0;
 };
 

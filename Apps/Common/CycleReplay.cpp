@@ -6,7 +6,6 @@
 #include "Messages/Converters.h"
 #include "Messages/CycleLog.h"
 #include "Representations/Behavior/ActivationGraph.h"
-#include "Representations/Sim2D/GroundTruth.h"
 
 namespace cuefusion::app {
 namespace {
@@ -46,10 +45,7 @@ ReplayResult replayCycleLog(const std::string& path, const ConfigPaths& paths, i
     if (const auto* in = std::get_if<cuefusion_msgs::FrameInputs>(&*event)) {
       if (in->robot_id != robot_id) continue;
       if (!applyFrameInputs(*in, blackboard)) ++result.bad_inputs;
-      if (truth)
-        applySimTruth(*truth, blackboard);
-      else
-        blackboard.get<GroundTruth>() = GroundTruth{};
+      applyCycleTruth(truth, in->cycle, blackboard);
       truth.reset();
       cognition.runCycle();
       replayed = makeWalkCommand(robot_id, blackboard);

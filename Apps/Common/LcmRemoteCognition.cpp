@@ -13,20 +13,19 @@ namespace cuefusion::app {
 
 void LcmRemoteCognition::runCycle() {
   const auto inputs = makeFrameInputs(robot_id_, blackboard_);
-  const bool has_truth = blackboard_.get<GroundTruth>().valid;
-  const auto truth = makeSimTruth(robot_id_, blackboard_);
+  std::optional<cuefusion_msgs::SimTruth> truth;
+  if (blackboard_.get<GroundTruth>().valid) truth = makeSimTruth(robot_id_, blackboard_);
+  const cuefusion_msgs::SimTruth* sent_truth = truth ? &*truth : nullptr;
   const auto milliseconds = [](double s) { return static_cast<int>(std::lround(s * 1000.0)); };
   std::optional<cuefusion_msgs::WalkCommand> answer;
   if (answered_once_) {
-    answer =
-        client_.exchange(inputs, milliseconds(timeouts_.cycle_s), has_truth ? &truth : nullptr);
+    answer = client_.exchange(inputs, milliseconds(timeouts_.cycle_s), sent_truth);
   } else {
     // Inputs published before the robot process subscribed are lost: send them again until it
     // answers (it answers a repeated cycle without running it twice).
     for (double waited_s = 0.0; !answer && waited_s < timeouts_.startup_s;
          waited_s += timeouts_.resend_s)
-      answer =
-          client_.exchange(inputs, milliseconds(timeouts_.resend_s), has_truth ? &truth : nullptr);
+      answer = client_.exchange(inputs, milliseconds(timeouts_.resend_s), sent_truth);
   }
   if (answer) {
     applyWalkCommand(*answer, blackboard_);
