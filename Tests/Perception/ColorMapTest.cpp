@@ -154,21 +154,22 @@ TEST(ColorSegmenter, FindsRunsAndConnectedRegionsWithTheirBoxesAndCentroids) {
   EXPECT_EQ(dropped, 1);
 }
 
-/// Labels of a robot standing `distance` m straight ahead: white body and red parts.
+/// Labels of a robot standing `distance` m away at `bearing`, `half_width` m to each side of
+/// its centre as the camera sees it (0.14: facing it): white body and red parts.
 ColorSegmentation syntheticRobot(const Eigen::Isometry3d& t, const CameraInfo& info,
-                                 double distance, double bearing) {
+                                 double distance, double bearing, double half_width = 0.14) {
   ColorSegmentation seg;
   seg.labels =
       cv::Mat(info.height_px, info.width_px, CV_8U, cv::Scalar(int(ColorClass::field_green)));
   const Eigen::Vector2d g = distance * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
-  const Eigen::Vector2d side = 0.14 * Eigen::Vector2d(-std::sin(bearing), std::cos(bearing));
+  const Eigen::Vector2d side = Eigen::Vector2d(-std::sin(bearing), std::cos(bearing));
   auto pixel = [&](double lateral, double z) {
-    const Eigen::Vector2d p = g + lateral / 0.14 * side;
+    const Eigen::Vector2d p = g + lateral * side;
     return *projectToImage(t, info, {p.x(), p.y(), z});
   };
   const cv::Rect image_rect(0, 0, info.width_px, info.height_px);
-  const Eigen::Vector2d top_left = pixel(0.14, 0.58);
-  const Eigen::Vector2d bottom_right = pixel(-0.14, 0.0);
+  const Eigen::Vector2d top_left = pixel(half_width, 0.58);
+  const Eigen::Vector2d bottom_right = pixel(-half_width, 0.0);
   const cv::Point tl(static_cast<int>(std::lround(top_left.x())),
                      static_cast<int>(std::lround(top_left.y())));
   const cv::Point br(static_cast<int>(std::lround(bottom_right.x())) - 1,
@@ -244,6 +245,27 @@ TEST(RobotColorDetector, ARobotCutOffAtTopBottomAndASideHasOnlyAnUpperBoundDista
     ASSERT_EQ(robots.size(), 1u);
     EXPECT_FALSE(robots[0].distance_is_upper_bound);
   }
+}
+
+TEST(RobotColorDetector, ANearRobotSeenNarrowIsNoFartherThanTheImageBottomsGroundPoint) {
+  const CameraInfo info = makeCameraInfo(640, 480, 58.0 * M_PI / 180.0);
+  const Eigen::Isometry3d t = cameraToRobot(HeadKinematics{}, 0.0, 0.35);
+  RobotColorDetectorParameters near;
+  near.white_search_factor = 30.0;  // as above: few chest rows in view
+  // Turned sideways, 0.5 m ahead: 0.15 m of its width in view, so the width alone would put
+  // it twice as far, where its feet would be in the image.
+  const auto robots = detectColorRobots(near, syntheticRobot(t, info, 0.5, 0.0, 0.075), t, info);
+  ASSERT_EQ(robots.size(), 1u);
+  ASSERT_EQ(robots[0].y_px, 0);
+  ASSERT_EQ(robots[0].y_px + robots[0].height_px, info.height_px);
+  const double u = robots[0].x_px + 0.5 * (robots[0].width_px - 1);  // the box centre
+  const auto bottom_edge = imageToPlane(t, info, {u, info.height_px - 0.5}, 0.0);
+  ASSERT_TRUE(bottom_edge.has_value());
+  const double feet_bound = bottom_edge->head<2>().norm();
+  ASSERT_LT(feet_bound, near.robot_width_m / 0.15 * 0.5) << "the width estimate is beyond it";
+  EXPECT_TRUE(robots[0].distance_is_upper_bound);
+  EXPECT_NEAR(robots[0].distance_m, feet_bound, 1e-9);
+  EXPECT_GE(robots[0].distance_m, 0.5);
 }
 
 TEST(RobotColorDetector, WhiteClutterJoinedToTheBodyDoesNotWidenTheBox) {

@@ -163,6 +163,16 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
       distance = f * parameters.robot_width_m / std::max(1, robot.width());
       // Cut off at a side too, the visible width is only part of the robot: it is nearer.
       obstacle.distance_is_upper_bound = side_clipped;
+      // The feet lie below the image, so the robot is nearer than the ground point of the
+      // box's bottom edge. A width estimate beyond it saw only part of the robot's width
+      // (turned sideways, an arm in shadow): that bound is all the image tells.
+      if (auto bottom_edge = imageToPlane(camera_to_robot, info, {u, robot.y1 + 0.5}, 0.0)) {
+        const double feet_bound = bottom_edge->head<2>().norm();
+        if (feet_bound < *distance) {
+          distance = feet_bound;
+          obstacle.distance_is_upper_bound = true;
+        }
+      }
     }
     if (!plausibleRobot(parameters, robot, top_clipped, bottom_clipped, *distance, from_height,
                         from_feet, info)) {
