@@ -34,20 +34,20 @@ schemes:
         validation_rmse: 0.03067738455
         mean_abs_error: 0.02931849031
         samples: 435
-        outliers: 68
+        outliers: 60
     bearing:
       degree: 3
-      coefficients: [0.008747080712, 0.01602864674, 0.02725062955, -0.0768853438, 0.1109730554, 0.01795896878, -0.1494237086, 0.1110398946, 0.02409365924, -0.01393324075]
-      offset: -0.001234083838
+      coefficients: [0.01843675052, 0.05346086827, 0.02860145976, -0.04998609345, 0.08476699881, 0.008659736936, -0.1494080698, 0.08135543991, 0.001217574987, -0.02664096409]
+      offset: -0.001644650913
       distance_range_m: [0.3382553508, 9.243845684]
-      bearing_range_rad: [-0.4436044822, 0.4623495432]
+      bearing_range_rad: [-0.4755181191, 0.4825842488]
       min_error: 0.001
       fit:
-        train_rmse: 0.01725656298
-        validation_rmse: 0.01775308382
-        mean_abs_error: 0.015276621
-        samples: 445
-        outliers: 98
+        train_rmse: 0.01966261547
+        validation_rmse: 0.02016428657
+        mean_abs_error: 0.01714180062
+        samples: 431
+        outliers: 120
   vm:
     distance:
       degree: 1
