@@ -9,7 +9,7 @@
 namespace cuefusion {
 
 HeadScan::HeadScan(const BehaviorWorld& world, const HeadScanParameters& parameters)
-    : StateOption("HeadScan", {"sweep", "look_at_obstacle", "glance"}),
+    : StateOption("HeadScan", {"sweep", "look_at_obstacle", "glance", "survey"}),
       world_(world),
       params_(parameters) {}
 
@@ -97,6 +97,22 @@ double HeadScan::glanceDuration() const {
   return params_.glance_yaw_rad / std::max(params_.speed_radps, 0.1) + params_.glance_hold_s;
 }
 
+bool HeadScan::surveying() const {
+  return params_.survey_amplitude_rad > 0.0 &&
+         world_.motion->mode != MotionRequest::Mode::walk_to_target;
+}
+
+bool HeadScan::obstacleNeedsLook(double distance_m) const {
+  if (!surveying()) return distance_m < params_.near_obstacle_m;
+  if (threat() != nullptr) return true;
+  const double now = world_.frame->time_s;
+  for (const auto& o : world_.obstacles->obstacles)
+    if (o.position_m.allFinite() && o.position_m.norm() < params_.near_obstacle_m &&
+        now - o.last_seen_s >= params_.refresh_after_s)
+      return true;
+  return false;
+}
+
 std::optional<HeadScanState> HeadScan::next() {
   const TrackedObstacle* nearest = nearestObstacle();
   const double distance = nearest != nullptr ? nearest->position_m.norm() : 1e9;
@@ -105,22 +121,27 @@ std::optional<HeadScanState> HeadScan::next() {
       params_.crowded_glance_interval_s > 0.0 && distance < params_.crowded_distance_m;
   const double interval = crowded ? params_.crowded_glance_interval_s : params_.glance_interval_s;
   const bool glance_due = interval > 0.0 && now - last_glance_s_ >= interval;
+  // The survey covers the sides itself: no glances while standing.
+  const bool surveying_now = surveying();
+  const HeadScanState scan = surveying_now ? HeadScanState::survey : HeadScanState::sweep;
   switch (state()) {
     case HeadScanState::sweep:
-      if (glance_due) return HeadScanState::glance;
-      if (distance < params_.near_obstacle_m) return HeadScanState::look_at_obstacle;
+    case HeadScanState::survey:
+      if (state() != scan) return scan;
+      if (glance_due && !surveying_now) return HeadScanState::glance;
+      if (obstacleNeedsLook(distance)) return HeadScanState::look_at_obstacle;
       return std::nullopt;
     case HeadScanState::look_at_obstacle:
-      if (glance_due && stateTime() >= params_.min_look_s) return HeadScanState::glance;
-      if (distance > params_.release_obstacle_m && stateTime() >= params_.min_look_s)
-        return HeadScanState::sweep;
+      if (stateTime() < params_.min_look_s) return std::nullopt;
+      if (glance_due && !surveying_now) return HeadScanState::glance;
+      if (surveying_now ? !obstacleNeedsLook(distance) : distance > params_.release_obstacle_m)
+        return scan;
       return std::nullopt;
     case HeadScanState::glance:
       if (stateTime() < glanceDuration()) return std::nullopt;
       last_glance_s_ = now;
       glance_side_ = -glance_side_;
-      return distance < params_.near_obstacle_m ? HeadScanState::look_at_obstacle
-                                                : HeadScanState::sweep;
+      return obstacleNeedsLook(distance) ? HeadScanState::look_at_obstacle : scan;
   }
   return std::nullopt;
 }
@@ -144,11 +165,16 @@ void HeadScan::action(OptionCycle& /*cycle*/) {
     yaw = bearing + std::clamp(towards_path, -params_.side_offset_rad, params_.side_offset_rad);
     head.yaw_rad = std::clamp(yaw, -params_.look_max_yaw_rad, params_.look_max_yaw_rad);
     return;
-  } else {
-    const double phase =
-        2.0 * std::numbers::pi * stateTime() / std::max(params_.sweep_period_s, 0.1);
-    yaw = walking + params_.sweep_amplitude_rad * std::sin(phase);
   }
+  if (state() == HeadScanState::survey) {
+    const double phase =
+        2.0 * std::numbers::pi * stateTime() / std::max(params_.survey_period_s, 0.1);
+    head.yaw_rad = std::clamp(params_.survey_amplitude_rad * std::sin(phase),
+                              -params_.look_max_yaw_rad, params_.look_max_yaw_rad);
+    return;
+  }
+  const double phase = 2.0 * std::numbers::pi * stateTime() / std::max(params_.sweep_period_s, 0.1);
+  yaw = walking + params_.sweep_amplitude_rad * std::sin(phase);
   head.yaw_rad = std::clamp(yaw, -params_.max_yaw_rad, params_.max_yaw_rad);
 }
 

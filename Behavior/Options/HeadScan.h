@@ -39,6 +39,13 @@ struct HeadScanParameters {
   /// the walker coming at the robot stays measured (glances still happen).
   double threat_horizon_s = 2.0;
   double threat_distance_m = 0.7;
+  /// While the robot stands (no walk target) there is no path to keep in view: the head
+  /// surveys survey_amplitude_rad to either side over survey_period_s instead (no glances),
+  /// and looks at a near track only when it is a threat or has gone unseen refresh_after_s.
+  /// 0: the walking sweep around straight ahead. At 1.8 rad and 6 s the yaw moves at up to
+  /// 1.9 rad/s and the camera sees to 2.2 rad either side.
+  double survey_amplitude_rad = 1.8;
+  double survey_period_s = 6.0;
   template <class V>
   void visit(V& v) {
     v("sweep_amplitude_rad", sweep_amplitude_rad);
@@ -60,15 +67,18 @@ struct HeadScanParameters {
     v("glance_hold_s", glance_hold_s);
     v("threat_horizon_s", threat_horizon_s);
     v("threat_distance_m", threat_distance_m);
+    v("survey_amplitude_rad", survey_amplitude_rad);
+    v("survey_period_s", survey_period_s);
   }
 };
 
 /// States of HeadScan.
-enum class HeadScanState { sweep, look_at_obstacle, glance };
+enum class HeadScanState { sweep, look_at_obstacle, glance, survey };
 
 /// Keeps the path ahead in view: sweeps the head yaw across the walking direction and, when
-/// a tracked obstacle is near, looks at its side that faces the path. Reads the
-/// MotionRequest written earlier this cycle for the walking direction.
+/// a tracked obstacle is near, looks at its side that faces the path; standing, surveys the
+/// whole head range (survey_amplitude_rad). Reads the MotionRequest written earlier this
+/// cycle for the walking direction.
 class HeadScan : public StateOption<HeadScanState> {
  public:
   HeadScan(const BehaviorWorld& world, const HeadScanParameters& parameters);
@@ -85,6 +95,11 @@ class HeadScan : public StateOption<HeadScanState> {
   /// The nearest near track whose predicted path comes within threat_distance_m (none: null).
   [[nodiscard]] const TrackedObstacle* threat() const;
   [[nodiscard]] double glanceDuration() const;
+  /// Standing with a survey configured: no path to keep in view.
+  [[nodiscard]] bool surveying() const;
+  /// Whether a near obstacle needs the head: walking, any nearer than `distance_m`;
+  /// surveying, a threat or a near track unseen refresh_after_s.
+  [[nodiscard]] bool obstacleNeedsLook(double distance_m) const;
 
   int target_id_ = -1;
   double target_since_s_ = -1e9;

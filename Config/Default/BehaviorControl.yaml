@@ -24,3 +24,5 @@ head_scan:
   glance_hold_s: 0.3
   threat_horizon_s: 2.0  # a near track whose own path comes within threat_distance_m in this time is looked at first; 0: off
   threat_distance_m: 0.7
+  survey_amplitude_rad: 1.8  # standing (no path to watch): the head surveys this far to either side (0: the walking sweep)
+  survey_period_s: 6.0

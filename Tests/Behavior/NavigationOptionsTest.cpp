@@ -281,6 +281,83 @@ TEST(HeadScan, LooksAtAWalkerComingAtTheRobotBeforeTheNearestTrack) {
   EXPECT_LT(yaw_after_1s(0.0), 0.0);  // without threats: the nearest, on the right
 }
 
+/// Sets the head survey's amplitude (0: off).
+void surveyAmplitude(Harness& h, double amplitude_rad) {
+  BehaviorControlParameters p = h.behavior.parameters();
+  p.head_scan.survey_amplitude_rad = amplitude_rad;
+  h.behavior.setParameters(p);
+}
+void surveyOn(Harness& h) { surveyAmplitude(h, 1.8); }
+
+TEST(HeadScan, StandingSurveysTheWholeHeadRangeAndWalkingSweepsThePath) {
+  Harness standing({});  // no waypoints: finished, standing
+  surveyOn(standing);
+  const auto& p = standing.behavior.parameters().head_scan;
+  double low = 10, high = -10;
+  for (int i = 0; i < 200; ++i) {  // more than one survey period
+    standing.run();
+    EXPECT_EQ(standing.stateOf("HeadScan"), "survey");
+    low = std::min(low, standing.head.yaw_rad);
+    high = std::max(high, standing.head.yaw_rad);
+  }
+  EXPECT_NEAR(low, -p.survey_amplitude_rad, 0.01);
+  EXPECT_NEAR(high, p.survey_amplitude_rad, 0.01);
+
+  Harness walking({{3.0, 0.0}});
+  surveyOn(walking);
+  for (int i = 0; i < 120; ++i) {
+    walking.run();
+    EXPECT_EQ(walking.stateOf("HeadScan"), "sweep");
+    EXPECT_LE(std::abs(walking.head.yaw_rad), p.sweep_amplitude_rad + 1e-12);
+  }
+
+  Harness off({});  // survey off: standing sweeps straight ahead as walking does
+  surveyAmplitude(off, 0.0);
+  for (int i = 0; i < 120; ++i) {
+    off.run();
+    EXPECT_EQ(off.stateOf("HeadScan"), "sweep");
+    EXPECT_LE(std::abs(off.head.yaw_rad), p.sweep_amplitude_rad + 1e-12);
+  }
+}
+
+TEST(HeadScan, StandingLooksOnlyAtAThreatOrATrackGoneUnseen) {
+  Harness h({});
+  surveyOn(h);
+  TrackedObstacle still;  // near, still, seen every cycle: the survey goes on
+  still.id = 1;
+  still.position_m = {0.9, -0.5};
+  still.confirmed = true;
+  h.tracked.obstacles = {still};
+  for (int i = 0; i < 60; ++i) {
+    h.tracked.obstacles[0].last_seen_s = h.frame.time_s;
+    h.run();
+    EXPECT_EQ(h.stateOf("HeadScan"), "survey");
+  }
+  // Unseen for refresh_after_s: looked at.
+  for (int i = 0; i < 20; ++i) h.run();
+  EXPECT_EQ(h.stateOf("HeadScan"), "look_at_obstacle");
+  EXPECT_LT(h.head.yaw_rad, 0.0);
+  // Seen again (and min_look_s over): back to the survey.
+  for (int i = 0; i < 20; ++i) {
+    h.tracked.obstacles[0].last_seen_s = h.frame.time_s;
+    h.run();
+  }
+  EXPECT_EQ(h.stateOf("HeadScan"), "survey");
+  // A walker coming at the standing robot from the left, seen every cycle: looked at.
+  TrackedObstacle coming;
+  coming.id = 2;
+  coming.position_m = {0.1, 1.0};
+  coming.velocity_mps = {0.0, -0.25};
+  coming.confirmed = true;
+  h.tracked.obstacles.push_back(coming);
+  for (int i = 0; i < 20; ++i) {
+    for (auto& o : h.tracked.obstacles) o.last_seen_s = h.frame.time_s;
+    h.run();
+  }
+  EXPECT_EQ(h.stateOf("HeadScan"), "look_at_obstacle");
+  EXPECT_GT(h.head.yaw_rad, 1.0);
+}
+
 TEST(BehaviorControl, RecordsTheOptionGraphEachCycle) {
   Harness h({{3.0, 0.0}});
   h.run();
