@@ -64,21 +64,11 @@ const TrackedObstacle* HeadScan::target() {
     }
   }
   const TrackedObstacle* kept = nullptr;
-  const TrackedObstacle* stalest = nullptr;
-  double stalest_score = 0.0;
-  for (const auto& o : world_.obstacles->obstacles) {
-    if (!o.position_m.allFinite()) continue;
-    const double distance = o.position_m.norm();
-    if (distance > params_.release_obstacle_m) continue;
-    if (o.id == target_id_) kept = &o;
-    const double unseen = now - o.last_seen_s;
-    if (distance > params_.near_obstacle_m || unseen < params_.refresh_after_s) continue;
-    const double score = unseen / std::max(distance, 0.3);
-    if (stalest == nullptr || score > stalest_score) {
-      stalest = &o;
-      stalest_score = score;
-    }
-  }
+  for (const auto& o : world_.obstacles->obstacles)
+    if (o.id == target_id_ && o.position_m.allFinite() &&
+        o.position_m.norm() <= params_.release_obstacle_m)
+      kept = &o;
+  const TrackedObstacle* stalest = stalestNearTrack();
   const TrackedObstacle* chosen = nullptr;
   if (kept != nullptr && now - target_since_s_ < params_.min_target_s)
     chosen = kept;
@@ -93,6 +83,25 @@ const TrackedObstacle* HeadScan::target() {
   return chosen;
 }
 
+const TrackedObstacle* HeadScan::stalestNearTrack() const {
+  const double now = world_.frame->time_s;
+  const double reach = std::min(params_.near_obstacle_m, params_.release_obstacle_m);
+  const TrackedObstacle* stalest = nullptr;
+  double stalest_score = 0.0;
+  for (const auto& o : world_.obstacles->obstacles) {
+    if (!o.position_m.allFinite()) continue;
+    const double distance = o.position_m.norm();
+    const double unseen = now - o.last_seen_s;
+    if (distance > reach || unseen < params_.refresh_after_s) continue;
+    const double score = unseen / std::max(distance, 0.3);
+    if (stalest == nullptr || score > stalest_score) {
+      stalest = &o;
+      stalest_score = score;
+    }
+  }
+  return stalest;
+}
+
 double HeadScan::glanceDuration() const {
   return params_.glance_yaw_rad / std::max(params_.speed_radps, 0.1) + params_.glance_hold_s;
 }
@@ -104,13 +113,7 @@ bool HeadScan::surveying() const {
 
 bool HeadScan::obstacleNeedsLook(double distance_m) const {
   if (!surveying()) return distance_m < params_.near_obstacle_m;
-  if (threat() != nullptr) return true;
-  const double now = world_.frame->time_s;
-  for (const auto& o : world_.obstacles->obstacles)
-    if (o.position_m.allFinite() && o.position_m.norm() < params_.near_obstacle_m &&
-        now - o.last_seen_s >= params_.refresh_after_s)
-      return true;
-  return false;
+  return threat() != nullptr || stalestNearTrack() != nullptr;
 }
 
 std::optional<HeadScanState> HeadScan::next() {

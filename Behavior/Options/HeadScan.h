@@ -92,6 +92,9 @@ class HeadScan : public StateOption<HeadScanState> {
   /// min_target_s), else the one kept for min_target_s, else the stalest (if unseen for
   /// refresh_after_s), else the nearest.
   const TrackedObstacle* target();
+  /// Among the tracks within near_obstacle_m (and release_obstacle_m) unseen for
+  /// refresh_after_s, the one unseen longest per metre of distance (none: null).
+  [[nodiscard]] const TrackedObstacle* stalestNearTrack() const;
   /// The nearest near track whose predicted path comes within threat_distance_m (none: null).
   [[nodiscard]] const TrackedObstacle* threat() const;
   [[nodiscard]] double glanceDuration() const;

@@ -139,10 +139,13 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
     // the distance when an end is cut off).
     const std::optional<double> from_height = distanceFromHeight(
         camera_to_robot, info, u, robot.y0 - 0.5, robot.y1 + 0.5, parameters.robot_height_m);
-    std::optional<double> from_feet, from_head;
-    if (!bottom_clipped)
-      if (auto feet = imageToPlane(camera_to_robot, info, {u, robot.y1 + 0.5}, 0.0))
-        from_feet = feet->head<2>().norm();
+    // Where the ray through the box's bottom edge meets the ground: the feet when the bottom
+    // is visible; with the feet below the image, the robot is nearer than this.
+    std::optional<double> bottom_edge_ground;
+    if (auto ground = imageToPlane(camera_to_robot, info, {u, robot.y1 + 0.5}, 0.0))
+      bottom_edge_ground = ground->head<2>().norm();
+    const std::optional<double> from_feet = bottom_clipped ? std::nullopt : bottom_edge_ground;
+    std::optional<double> from_head;
     if (!top_clipped)
       if (auto head =
               imageToPlane(camera_to_robot, info, {u, robot.y0 - 0.5}, parameters.robot_height_m))
@@ -163,15 +166,11 @@ std::vector<ImageObstacle> detectColorRobots(const RobotColorDetectorParameters&
       distance = f * parameters.robot_width_m / std::max(1, robot.width());
       // Cut off at a side too, the visible width is only part of the robot: it is nearer.
       obstacle.distance_is_upper_bound = side_clipped;
-      // The feet lie below the image, so the robot is nearer than the ground point of the
-      // box's bottom edge. A width estimate beyond it saw only part of the robot's width
-      // (turned sideways, an arm in shadow): that bound is all the image tells.
-      if (auto bottom_edge = imageToPlane(camera_to_robot, info, {u, robot.y1 + 0.5}, 0.0)) {
-        const double feet_bound = bottom_edge->head<2>().norm();
-        if (feet_bound < *distance) {
-          distance = feet_bound;
-          obstacle.distance_is_upper_bound = true;
-        }
+      // A width estimate beyond the bottom edge's ground point saw only part of the robot's
+      // width (turned sideways, an arm in shadow): that bound is all the image tells.
+      if (bottom_edge_ground && *bottom_edge_ground < *distance) {
+        distance = bottom_edge_ground;
+        obstacle.distance_is_upper_bound = true;
       }
     }
     if (!plausibleRobot(parameters, robot, top_clipped, bottom_clipped, *distance, from_height,
